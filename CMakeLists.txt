@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(ara_control VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ARA_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(ARA_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+# Warnings apply to our targets only; third-party headers are included as SYSTEM.
+add_library(ara_warnings INTERFACE)
+target_compile_options(ara_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${ARA_WERROR}>:-Werror>)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+# PCL through pkg-config: Debian's PCLConfig.cmake drags in VTK (and its MPI targets), which we never use.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PCL_IO REQUIRED IMPORTED_TARGET pcl_io>=1.13)
+find_package(embree 3 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs aruco)
+find_package(Threads REQUIRED)
+
+include(cmake/ara_module.cmake)
+
+add_subdirectory(src/core)
+add_subdirectory(src/world)
+add_subdirectory(bench)
+add_subdirectory(apps/ara)
+
+if(ARA_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,27 @@
+#pragma once
+// Shared plumbing of the `ara` verbs: each verb registers itself on the CLI11 app and runs a handler
+// that prints JSON on stdout (with --json) or a human summary on stderr.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+namespace ara::app {
+
+struct Output {
+  bool json = false;
+  /// Prints `result` as one JSON line on stdout when --json, otherwise `human` on stderr.
+  void emit(const nlohmann::json& result, const std::string& human) const;
+};
+
+/// Registers the verbs; each sets `run` to its handler when selected.
+void add_render_verb(CLI::App& app, Output& out, std::function<void()>& run);
+void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run);
+
+/// Adds a `--NAME x y z qx qy qz qw` option that fills `values`.
+CLI::Option* add_pose_option(CLI::App& app, const std::string& name, std::vector<double>& values,
+                             const std::string& help);
+
+}  // namespace ara::app

@@ -1,0 +1,57 @@
+// `ara`: the command-line program, thin over the libraries. Exit codes: 0 success, 2 bad input or
+// usage, 1 internal failure.
+#include <cstdio>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "ara/core/error.hpp"
+#include "ara/core/log.hpp"
+#include "ara/core/version.hpp"
+#include "cli.hpp"
+
+namespace ara::app {
+
+void Output::emit(const nlohmann::json& result, const std::string& human) const {
+  if (json)
+    std::cout << result.dump() << std::endl;
+  else
+    std::cerr << human << std::endl;
+}
+
+CLI::Option* add_pose_option(CLI::App& app, const std::string& name, std::vector<double>& values,
+                             const std::string& help) {
+  return app.add_option(name, values, help)->expected(7)->type_name("X Y Z QX QY QZ QW");
+}
+
+}  // namespace ara::app
+
+int main(int argc, char** argv) {
+  CLI::App app{"ara: autonomy framework of the ARA steel-bridge inspection robot"};
+  app.set_version_flag("--version", std::string("ara ") + ara::core::kVersion);
+  app.require_subcommand(1);
+  ara::app::Output out;
+  std::string log_level = "warn";
+  app.add_flag("--json", out.json, "machine-readable output on stdout");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off")->capture_default_str();
+  std::function<void()> run;
+  ara::app::add_render_verb(app, out, run);
+  ara::app::add_bench_verb(app, out, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    ara::core::init_logging(log_level);
+    run();
+    return 0;
+  } catch (const ara::core::InputError& e) {
+    std::cerr << "ara: error: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "ara: internal error: " << e.what() << std::endl;
+    return 1;
+  }
+}

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package ara_control builds, tests or runs with. Idempotent: when all
+# packages are present it changes nothing and does not touch the network.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev          # geometry
+  libyaml-cpp-dev        # config and world files
+  libspdlog-dev libfmt-dev
+  libcli11-dev           # the ara program
+  nlohmann-json3-dev     # --json output
+  libpcl-dev             # point clouds, PCD io, baseline filters and RANSAC
+  libembree-dev          # ray casting for the simulated RGB-D camera
+  libopencv-dev libopencv-contrib-dev   # images, PNG io, ArUco dictionaries
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
