@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   app.add_flag("--json", out.json, "machine-readable output on stdout");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off")->capture_default_str();
   std::function<void()> run;
+  ara::app::add_world_verb(app, out, run);
   ara::app::add_render_verb(app, out, run);
   ara::app::add_bench_verb(app, out, run);
   try {

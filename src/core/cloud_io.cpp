@@ -32,10 +32,14 @@ void write_pcd(const std::string& path, const Cloud& cloud, PcdFormat format) {
     pc.points[i] = pcl::PointXYZ(cloud.points[i].x(), cloud.points[i].y(), cloud.points[i].z());
   pcl::PCDWriter writer;
   int rc = 0;
-  switch (format) {
-    case PcdFormat::ascii: rc = writer.writeASCII(path, pc); break;
-    case PcdFormat::binary: rc = writer.writeBinary(path, pc); break;
-    case PcdFormat::binary_compressed: rc = writer.writeBinaryCompressed(path, pc); break;
+  try {
+    switch (format) {
+      case PcdFormat::ascii: rc = writer.writeASCII(path, pc); break;
+      case PcdFormat::binary: rc = writer.writeBinary(path, pc); break;
+      case PcdFormat::binary_compressed: rc = writer.writeBinaryCompressed(path, pc); break;
+    }
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: cannot write PCD file: {}", path, e.what()));
   }
   if (rc != 0) throw InputError(fmt::format("{}: cannot write PCD file", path));
 }
@@ -43,8 +47,27 @@ void write_pcd(const std::string& path, const Cloud& cloud, PcdFormat format) {
 Cloud read_pcd(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(fmt::format("{}: no such file", path));
+  // The header is checked here first: PCL's reader dereferences a header without fields (any
+  // non-PCD text file) and crashes.
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0, data_type = 0;
+  unsigned int data_index = 0;
+  if (reader.readHeader(path, blob, origin, orientation, version, data_type, data_index) < 0 || blob.fields.empty())
+    throw InputError(fmt::format("{}: not a PCD file (no valid header with FIELDS)", path));
+  for (const char* name : {"x", "y", "z"}) {
+    bool found = false;
+    for (const auto& f : blob.fields) found = found || (f.name == name && f.datatype == pcl::PCLPointField::FLOAT32);
+    if (!found) throw InputError(fmt::format("{}: PCD file has no float field '{}'", path, name));
+  }
+  const std::size_t expected = static_cast<std::size_t>(blob.width) * blob.height;
+  if (expected == 0) return Cloud{};
+  if (data_type == 1 && data_index + expected * blob.point_step > std::filesystem::file_size(path))
+    throw InputError(fmt::format("{}: truncated PCD file: {} bytes, the header promises {} points of {} bytes after "
+                                 "byte {}",
+                                 path, std::filesystem::file_size(path), expected, blob.point_step, data_index));
   int rc = -1;
   try {
     rc = reader.read(path, blob);
@@ -52,12 +75,6 @@ Cloud read_pcd(const std::string& path) {
     throw InputError(fmt::format("{}: malformed PCD file: {}", path, e.what()));
   }
   if (rc < 0) throw InputError(fmt::format("{}: malformed or truncated PCD file (PCL reader code {})", path, rc));
-  for (const char* name : {"x", "y", "z"}) {
-    bool found = false;
-    for (const auto& f : blob.fields) found = found || (f.name == name && f.datatype == pcl::PCLPointField::FLOAT32);
-    if (!found) throw InputError(fmt::format("{}: PCD file has no float field '{}'", path, name));
-  }
-  const std::size_t expected = static_cast<std::size_t>(blob.width) * blob.height;
   if (blob.data.size() < expected * blob.point_step)
     throw InputError(fmt::format("{}: truncated PCD file: {} bytes of data for {} points of {} bytes", path,
                                  blob.data.size(), expected, blob.point_step));

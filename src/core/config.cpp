@@ -96,13 +96,13 @@ bool YamlMap::has(const std::string& key) const {
   return c.IsDefined() && !c.IsNull();
 }
 
-const YAML::Node& YamlMap::child(const std::string& key) const {
+YAML::Node YamlMap::child(const std::string& key) const {
   asked_.insert(key);
-  child_ = node_[key];
-  if (!child_.IsDefined() || child_.IsNull())
+  const YAML::Node node = node_[key];
+  if (!node.IsDefined() || node.IsNull())
     throw InputError(fmt::format("{}: {}: missing required key '{}'", mark_of(*source_, node_),
                                  path_.empty() ? "top level" : path_, key));
-  return child_;
+  return node;
 }
 
 template <>
@@ -112,7 +112,7 @@ double YamlMap::get<double>(const std::string& key) const {
 
 template <>
 int YamlMap::get<int>(const std::string& key) const {
-  const YAML::Node& n = child(key);
+  const YAML::Node n = child(key);
   const double v = to_double(n, where(key));
   if (v != std::floor(v) || std::abs(v) > std::numeric_limits<int>::max()) type_error(where(key), "an integer", n);
   return static_cast<int>(v);
@@ -120,7 +120,7 @@ int YamlMap::get<int>(const std::string& key) const {
 
 template <>
 std::uint64_t YamlMap::get<std::uint64_t>(const std::string& key) const {
-  const YAML::Node& n = child(key);
+  const YAML::Node n = child(key);
   if (!n.IsScalar()) type_error(where(key), "a non-negative integer", n);
   try {
     if (!n.Scalar().empty() && n.Scalar()[0] == '-') throw YAML::Exception(YAML::Mark(), "negative");
@@ -132,7 +132,7 @@ std::uint64_t YamlMap::get<std::uint64_t>(const std::string& key) const {
 
 template <>
 bool YamlMap::get<bool>(const std::string& key) const {
-  const YAML::Node& n = child(key);
+  const YAML::Node n = child(key);
   if (!n.IsScalar()) type_error(where(key), "true or false", n);
   try {
     return n.as<bool>();
@@ -143,14 +143,14 @@ bool YamlMap::get<bool>(const std::string& key) const {
 
 template <>
 std::string YamlMap::get<std::string>(const std::string& key) const {
-  const YAML::Node& n = child(key);
+  const YAML::Node n = child(key);
   if (!n.IsScalar()) type_error(where(key), "a string", n);
   return n.Scalar();
 }
 
 template <>
 std::vector<double> YamlMap::get<std::vector<double>>(const std::string& key) const {
-  const YAML::Node& n = child(key);
+  const YAML::Node n = child(key);
   if (!n.IsSequence()) type_error(where(key), "a list of numbers", n);
   std::vector<double> out;
   for (size_t i = 0; i < n.size(); ++i) out.push_back(to_double(n[i], fmt::format("{}[{}]", where(key), i)));
@@ -174,7 +174,7 @@ Polygon2 YamlMap::get<Polygon2>(const std::string& key) const {
 
 template <>
 std::vector<Polygon2> YamlMap::get<std::vector<Polygon2>>(const std::string& key) const {
-  const YAML::Node& n = child(key);
+  const YAML::Node n = child(key);
   if (!n.IsSequence()) type_error(where(key), "a list of polygons", n);
   std::vector<Polygon2> out;
   for (size_t i = 0; i < n.size(); ++i) out.push_back(to_polygon(n[i], fmt::format("{}[{}]", where(key), i)));
@@ -182,14 +182,14 @@ std::vector<Polygon2> YamlMap::get<std::vector<Polygon2>>(const std::string& key
 }
 
 YamlMap YamlMap::map(const std::string& key) const {
-  const YAML::Node& n = child(key);
+  const YAML::Node n = child(key);
   if (!n.IsMap()) type_error(where(key), "a mapping", n);
   return YamlMap(n, source_, key_path(key));
 }
 
 std::vector<YamlMap> YamlMap::maps(const std::string& key, bool required) const {
   if (!required && !has(key)) return {};
-  const YAML::Node& n = child(key);
+  const YAML::Node n = child(key);
   if (!n.IsSequence()) type_error(where(key), "a list of mappings", n);
   std::vector<YamlMap> out;
   for (size_t i = 0; i < n.size(); ++i) {

@@ -39,51 +39,49 @@ float value_noise(const Eigen::Vector2d& xy, double cell, std::uint64_t seed) {
   return a + ty * (b - a);
 }
 
-CorrosionMap CorrosionMap::generate(const core::Region& face, const Corrosion& spec, double resolution) {
-  if (!(resolution > 0)) throw core::InputError("corrosion map resolution must be > 0");
-  if (!(spec.coverage >= 0 && spec.coverage <= 1)) throw core::InputError("corrosion coverage must be in [0, 1]");
-  Eigen::Vector2d lo = face.outline.front(), hi = face.outline.front();
-  for (const auto& p : face.outline) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  CorrosionMap map;
-  map.origin_ = lo;
-  map.resolution_ = resolution;
-  map.cols_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / resolution)));
-  map.rows_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / resolution)));
-  const std::size_t n = static_cast<std::size_t>(map.cols_) * map.rows_;
-  std::vector<float> noise(n, -1.0f);  // -1 marks texels off the face
+FaceTexture::FaceTexture(const core::RegionRaster& raster, const std::optional<Corrosion>& corrosion,
+                         std::uint64_t tone_seed)
+    : origin_(raster.origin()),
+      resolution_(raster.resolution()),
+      inv_resolution_(1.0 / raster.resolution()),
+      cols_(raster.cols()),
+      rows_(raster.rows()) {
+  if (corrosion && !(corrosion->coverage >= 0 && corrosion->coverage <= 1))
+    throw core::InputError("corrosion coverage must be in [0, 1]");
+  if (corrosion && !(corrosion->scale > 0)) throw core::InputError("corrosion scale must be > 0");
+  const std::size_t n = static_cast<std::size_t>(cols_) * rows_;
+  texels_.assign(n, 0);
+  std::vector<float> noise(corrosion ? n : 0, -1.0f);  // -1 marks cells off the face
   std::vector<float> on_face;
-  on_face.reserve(n);
-  for (int r = 0; r < map.rows_; ++r) {
-    for (int c = 0; c < map.cols_; ++c) {
-      const Eigen::Vector2d p = lo + resolution * Eigen::Vector2d(c + 0.5, r + 0.5);
-      if (!face.contains(p)) continue;
+  for (int r = 0; r < rows_; ++r) {
+    for (int c = 0; c < cols_; ++c) {
+      const std::size_t i = static_cast<std::size_t>(r) * cols_ + c;
+      const Eigen::Vector2d p = raster.cell_centre(c, r);
+      const float tone = 0.6f * value_noise(p, 0.012, tone_seed) + 0.4f * value_noise(p, 0.003, tone_seed + 1);
+      texels_[i] = static_cast<std::uint8_t>(std::min(127.0f, tone * 128.0f));
+      if (!corrosion || !raster.centre_inside(c, r)) continue;
       // Four octaves of value noise: blotches of about `scale` with ragged edges.
       float v = 0.0f, amp = 0.5f;
-      double cell = spec.scale;
-      for (int o = 0; o < 4; ++o, amp *= 0.5f, cell *= 0.5) v += amp * value_noise(p, cell, spec.seed + 977 * o);
-      noise[static_cast<std::size_t>(r) * map.cols_ + c] = v;
+      double cell = corrosion->scale;
+      for (int o = 0; o < 4; ++o, amp *= 0.5f, cell *= 0.5) v += amp * value_noise(p, cell, corrosion->seed + 977 * o);
+      noise[i] = v;
       on_face.push_back(v);
     }
   }
-  map.mask_.assign(n, 0);
-  if (on_face.empty() || spec.coverage <= 0) return map;
-  const std::size_t corroded = static_cast<std::size_t>(std::llround(spec.coverage * on_face.size()));
-  if (corroded == 0) return map;
+  if (!corrosion || on_face.empty() || corrosion->coverage <= 0) return;
+  const std::size_t corroded = static_cast<std::size_t>(std::llround(corrosion->coverage * on_face.size()));
+  if (corroded == 0) return;
   // The `corroded` largest noise values are rust: threshold at that order statistic.
   std::nth_element(on_face.begin(), on_face.begin() + (on_face.size() - corroded), on_face.end());
   const float threshold = on_face[on_face.size() - corroded];
   std::size_t marked = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (noise[i] >= threshold && noise[i] >= 0.0f) {
-      map.mask_[i] = 1;
+    if (noise[i] >= 0.0f && noise[i] >= threshold) {
+      texels_[i] |= 0x80;
       ++marked;
     }
   }
-  map.corroded_fraction_ = static_cast<double>(marked) / static_cast<double>(on_face.size());
-  return map;
+  corroded_fraction_ = static_cast<double>(marked) / static_cast<double>(on_face.size());
 }
 
 }  // namespace ara::world

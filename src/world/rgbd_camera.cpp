@@ -34,8 +34,8 @@ struct MemberScene {
   Eigen::Vector3d normal_world;  // top face's outward normal
   double thickness = 0;
   std::vector<Face> faces;       // per Embree primitive
-  CorrosionMap corrosion;
-  std::uint64_t texture_seed = 0;
+  core::RegionRaster raster;     // exact inside test for the face rectangles' filter
+  FaceTexture texture;
   std::vector<Decal> decals;
 };
 
@@ -47,6 +47,40 @@ std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser
 }
 
 double unit(std::uint64_t h) { return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0); }
+
+// Inverse normal CDF (Acklam's rational approximation, relative error < 1.2e-9).
+double inverse_normal_cdf(double p) {
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                             1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                             6.680131188771972e+01, -1.328068155288572e+01};
+  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                             -2.549671010243838e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00, 3.754408661907416e+00};
+  if (p < 0.02425) {
+    const double q = std::sqrt(-2 * std::log(p));
+    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) / ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  }
+  if (p > 1 - 0.02425) return -inverse_normal_cdf(1 - p);
+  const double q = p - 0.5, r = q * q;
+  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+}
+
+// A standard normal draw from 64 random bits: 4096 equal-probability bins of the inverse CDF,
+// interpolated linearly (tails truncated at the outermost bin centres, +-3.7 sigma). About 20x
+// cheaper than Box-Muller, which would cost ~12 ms of a 640 x 480 frame.
+double standard_normal(std::uint64_t bits) {
+  constexpr int kBins = 4096;
+  static const std::vector<double> table = [] {
+    std::vector<double> t(kBins + 1);
+    for (int i = 0; i <= kBins; ++i) t[i] = inverse_normal_cdf((i + 0.5) / (kBins + 1));
+    return t;
+  }();
+  const std::size_t i = bits >> 52;                                        // 12 bits: bin
+  const double f = static_cast<double>((bits >> 20) & 0xFFFFFFFFull) * (1.0 / 4294967296.0);  // 32 bits: position
+  return table[i] + f * (table[i + 1] - table[i]);
+}
 
 std::uint8_t to_byte(double v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0)); }
 
@@ -112,7 +146,7 @@ struct RgbdCamera::Impl {
   CameraModel model;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  std::vector<MemberScene> members;
+  std::vector<std::unique_ptr<MemberScene>> members;
   std::size_t triangles = 0;
 
   ~Impl() {
@@ -121,65 +155,12 @@ struct RgbdCamera::Impl {
   }
 
   void add_member(const Member& m, std::size_t index) {
-    const core::Triangulation tri = core::triangulate(m.face);
-    const std::size_t nv = tri.vertices.size();
-    const std::size_t nt = tri.triangles.size();
-    std::vector<std::pair<std::size_t, std::size_t>> ring_edges;  // boundary edges of outline and holes
-    std::size_t start = 0;
-    auto add_ring = [&](std::size_t n) {
-      for (std::size_t i = 0; i < n; ++i) ring_edges.emplace_back(start + i, start + (i + 1) % n);
-      start += n;
-    };
-    add_ring(m.face.outline.size());
-    for (const auto& h : m.face.holes) add_ring(h.size());
-
-    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vb = static_cast<float*>(
-        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 2 * nv));
-    auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                              3 * sizeof(unsigned), 2 * nt + 2 * ring_edges.size()));
-    for (std::size_t i = 0; i < nv; ++i) {
-      for (int layer = 0; layer < 2; ++layer) {
-        const Eigen::Vector3d p = m.pose * Eigen::Vector3d(tri.vertices[i].x(), tri.vertices[i].y(), layer ? -m.thickness : 0.0);
-        float* dst = vb + 3 * (layer * nv + i);
-        dst[0] = static_cast<float>(p.x());
-        dst[1] = static_cast<float>(p.y());
-        dst[2] = static_cast<float>(p.z());
-      }
-    }
-    MemberScene ms;
-    std::size_t k = 0;
-    for (const auto& t : tri.triangles) {  // top face, counter-clockwise seen from +z
-      ib[3 * k] = t[0], ib[3 * k + 1] = t[1], ib[3 * k + 2] = t[2];
-      ms.faces.push_back(Face::top);
-      ++k;
-    }
-    for (const auto& t : tri.triangles) {  // bottom face, reversed
-      ib[3 * k] = t[0] + nv, ib[3 * k + 1] = t[2] + nv, ib[3 * k + 2] = t[1] + nv;
-      ms.faces.push_back(Face::bottom);
-      ++k;
-    }
-    for (const auto& [a, b] : ring_edges) {  // side walls, two triangles per boundary edge
-      ib[3 * k] = a, ib[3 * k + 1] = b, ib[3 * k + 2] = b + nv;
-      ib[3 * k + 3] = a, ib[3 * k + 4] = b + nv, ib[3 * k + 5] = a + nv;
-      ms.faces.push_back(Face::side);
-      ms.faces.push_back(Face::side);
-      k += 2;
-    }
-    rtcCommitGeometry(geom);
-    const unsigned id = rtcAttachGeometry(scene, geom);
-    rtcReleaseGeometry(geom);
-    if (id != index) throw std::logic_error("embree geometry ids are not sequential");
-    triangles += k;
-
-    ms.T_member_world = m.pose.inverse();
-    ms.normal_world = m.pose.linear().col(2);
-    ms.thickness = m.thickness;
-    ms.texture_seed = mix(index + 0x51A7);
-    if (m.corrosion) {
-      ms.corrosion = CorrosionMap::generate(m.face, *m.corrosion);
-      ms.texture_seed = mix(m.corrosion->seed);
-    }
+    auto ms = std::make_unique<MemberScene>();
+    ms->T_member_world = m.pose.inverse();
+    ms->normal_world = m.pose.linear().col(2);
+    ms->thickness = m.thickness;
+    ms->raster = core::RegionRaster(m.face, kFaceTexel);
+    ms->texture = FaceTexture(ms->raster, m.corrosion, m.corrosion ? mix(m.corrosion->seed) : mix(index + 0x51A7));
     for (const Marker& mk : world.markers) {
       if (mk.member != m.name) continue;
       Decal d;
@@ -189,9 +170,86 @@ struct RgbdCamera::Impl {
       d.half_marker = mk.size / 2;
       d.cell = mk.size / d.pattern.side;
       d.half_decal = d.half_marker + d.cell;
-      ms.decals.push_back(std::move(d));
+      ms->decals.push_back(std::move(d));
     }
+
+    // Top and bottom faces are each one rectangle over the outline's bounding box; the intersection
+    // filter keeps only hits inside the region (holes and concave parts are cut there, exactly).
+    // Side walls are two triangles per boundary edge. This keeps the BVH small: triangulating a plate
+    // with bolt holes gives long slivers whose boxes overlap everywhere.
+    std::vector<Eigen::Vector2d> ring;  // outline then holes
+    std::vector<std::pair<std::size_t, std::size_t>> ring_edges;
+    auto add_ring = [&](const core::Polygon2& poly) {
+      const std::size_t start = ring.size();
+      for (std::size_t i = 0; i < poly.size(); ++i) {
+        ring.push_back(poly[i]);
+        ring_edges.emplace_back(start + i, start + (i + 1) % poly.size());
+      }
+    };
+    add_ring(m.face.outline);
+    for (const auto& h : m.face.holes) add_ring(h);
+    const Eigen::Vector2d lo = ms->raster.origin();
+    const Eigen::Vector2d hi = lo + ms->raster.resolution() * Eigen::Vector2d(ms->raster.cols(), ms->raster.rows());
+    const std::vector<Eigen::Vector2d> quad = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
+
+    const std::size_t nv = 2 * (quad.size() + ring.size());
+    const std::size_t nt = 4 + 2 * ring_edges.size();
+    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vb = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv));
+    auto* ib = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nt));
+    std::size_t v = 0;
+    auto put_vertex = [&](const Eigen::Vector2d& xy, double z) {
+      const Eigen::Vector3d p = m.pose * Eigen::Vector3d(xy.x(), xy.y(), z);
+      vb[3 * v] = static_cast<float>(p.x());
+      vb[3 * v + 1] = static_cast<float>(p.y());
+      vb[3 * v + 2] = static_cast<float>(p.z());
+      return static_cast<unsigned>(v++);
+    };
+    std::size_t k = 0;
+    auto put_triangle = [&](unsigned a, unsigned b, unsigned c, Face face) {
+      ib[3 * k] = a, ib[3 * k + 1] = b, ib[3 * k + 2] = c;
+      ms->faces.push_back(face);
+      ++k;
+    };
+    unsigned top[4], bottom[4];
+    for (int i = 0; i < 4; ++i) top[i] = put_vertex(quad[i], 0.0);
+    for (int i = 0; i < 4; ++i) bottom[i] = put_vertex(quad[i], -m.thickness);
+    put_triangle(top[0], top[1], top[2], Face::top);
+    put_triangle(top[0], top[2], top[3], Face::top);
+    put_triangle(bottom[0], bottom[2], bottom[1], Face::bottom);
+    put_triangle(bottom[0], bottom[3], bottom[2], Face::bottom);
+    const unsigned ring_top = static_cast<unsigned>(v);
+    for (const auto& p : ring) put_vertex(p, 0.0);
+    const unsigned ring_bottom = static_cast<unsigned>(v);
+    for (const auto& p : ring) put_vertex(p, -m.thickness);
+    for (const auto& [a, b] : ring_edges) {
+      put_triangle(ring_top + a, ring_top + b, ring_bottom + b, Face::side);
+      put_triangle(ring_top + a, ring_bottom + b, ring_bottom + a, Face::side);
+    }
+    rtcSetGeometryUserData(geom, ms.get());
+    rtcSetGeometryIntersectFilterFunction(geom, &face_filter);
+    rtcCommitGeometry(geom);
+    const unsigned id = rtcAttachGeometry(scene, geom);
+    rtcReleaseGeometry(geom);
+    if (id != index) throw std::logic_error("embree geometry ids are not sequential");
+    triangles += k;
     members.push_back(std::move(ms));
+  }
+
+  // Embree intersection filter: a hit on a face rectangle counts only inside the member's region.
+  static void face_filter(const RTCFilterFunctionNArguments* args) {
+    const auto* ms = static_cast<const MemberScene*>(args->geometryUserPtr);
+    const unsigned n = args->N;
+    for (unsigned i = 0; i < n; ++i) {
+      if (args->valid[i] != -1) continue;
+      if (ms->faces[RTCHitN_primID(args->hit, n, i)] == Face::side) continue;
+      const Eigen::Vector3d o(RTCRayN_org_x(args->ray, n, i), RTCRayN_org_y(args->ray, n, i), RTCRayN_org_z(args->ray, n, i));
+      const Eigen::Vector3d d(RTCRayN_dir_x(args->ray, n, i), RTCRayN_dir_y(args->ray, n, i), RTCRayN_dir_z(args->ray, n, i));
+      const Eigen::Vector3d p = ms->T_member_world * (o + static_cast<double>(RTCRayN_tfar(args->ray, n, i)) * d);
+      if (!ms->raster.contains(p.head<2>())) args->valid[i] = 0;
+    }
   }
 
   // Colour and defect flag of a point on a member's top face (face coordinates).
@@ -209,8 +267,9 @@ struct RgbdCamera::Impl {
       albedo = d.pattern.cells[row * d.pattern.side + col] ? Eigen::Vector3d(235, 235, 235) : Eigen::Vector3d(20, 20, 20);
       return;
     }
-    const double tone = 0.6 * value_noise(xy, 0.012, ms.texture_seed) + 0.4 * value_noise(xy, 0.003, ms.texture_seed + 1);
-    defect = !ms.corrosion.empty() && ms.corrosion.defect_at(xy);
+    const std::uint8_t texel = ms.texture.texel(xy);
+    const double tone = FaceTexture::tone_of(texel);
+    defect = FaceTexture::is_defect(texel);
     if (defect)
       albedo = Eigen::Vector3d(150, 72, 30) * (0.65 + 0.7 * tone);  // rust: red-brown, strongly mottled
     else
@@ -263,15 +322,18 @@ void RgbdCamera::render(const Eigen::Isometry3d& T_world_camera, std::uint64_t s
 
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   alignas(32) int valid[kPacket];
   alignas(32) RTCRayHit8 packet;
 
+  const double inv_fx = 1.0 / K.fx;
   for (int v = 0; v < H; ++v) {
+    const double ray_y = (v - K.cy) / K.fy;
     for (int u0 = 0; u0 < W; u0 += kPacket) {
       for (int j = 0; j < kPacket; ++j) {
         const int u = u0 + j;
         valid[j] = u < W ? -1 : 0;
-        const Eigen::Vector3d d = R * K.ray(std::min(u, W - 1), v);
+        const Eigen::Vector3d d = R * Eigen::Vector3d((std::min(u, W - 1) - K.cx) * inv_fx, ray_y, 1.0);
         packet.ray.org_x[j] = static_cast<float>(origin.x());
         packet.ray.org_y[j] = static_cast<float>(origin.y());
         packet.ray.org_z[j] = static_cast<float>(origin.z());
@@ -299,10 +361,10 @@ void RgbdCamera::render(const Eigen::Isometry3d& T_world_camera, std::uint64_t s
           px[0] = 25, px[1] = 28, px[2] = 32;  // background
           continue;
         }
-        const MemberScene& ms = im.members[geom];
+        const MemberScene& ms = *im.members[geom];
         const Face face = ms.faces[packet.hit.primID[j]];
-        const Eigen::Vector3d ray_cam = K.ray(u, v);
-        const Eigen::Vector3d d = R * ray_cam;
+        const Eigen::Vector3d ray_cam((u - K.cx) * inv_fx, ray_y, 1.0);
+        const Eigen::Vector3d d = R * ray_cam;  // double precision, for the exact face intersection
         double depth = packet.ray.tfar[j];  // ray z is 1, so t is the optical depth
         Eigen::Vector3d normal;
         Eigen::Vector3d albedo(95, 98, 102);  // bare steel on edges and undersides
@@ -323,7 +385,7 @@ void RgbdCamera::render(const Eigen::Isometry3d& T_world_camera, std::uint64_t s
         const std::uint64_t h1 = mix(frame_seed ^ (idx * 0xD1B54A32D192ED03ull));
         const std::uint64_t h2 = mix(h1);
         const std::uint64_t h3 = mix(h2);
-        const double shade = 0.3 + 0.7 * std::abs(normal.dot(d.normalized()));
+        const double shade = 0.3 + 0.7 * std::abs(normal.dot(d)) / ray_cam.norm();
         const double grain = (unit(h3) - 0.5) * 6.0;  // +-3 levels of sensor noise
         px[0] = to_byte(albedo.x() * shade + grain);
         px[1] = to_byte(albedo.y() * shade + grain);
@@ -336,10 +398,7 @@ void RgbdCamera::render(const Eigen::Isometry3d& T_world_camera, std::uint64_t s
           continue;
         }
         if (im.model.noise.enabled) {
-          // Box-Muller: one standard normal from two uniforms.
-          const double a = std::max(unit(h1), 1e-300);
-          const double gauss = std::sqrt(-2.0 * std::log(a)) * std::cos(6.283185307179586 * unit(h3 ^ 0x5DEECE66Dull));
-          depth += im.model.noise.sigma(depth) * gauss;
+          depth += im.model.noise.sigma(depth) * standard_normal(h1);
         }
         point = (depth * ray_cam).cast<float>();
       }

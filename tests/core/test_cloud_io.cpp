@@ -47,7 +47,7 @@ void expect_same(const Cloud& a, const Cloud& b, float tol) {
 TEST(CloudIo, OrganisedRoundTripsInEveryEncoding) {
   SCOPED_TRACE("seed 3");
   const Cloud c = random_organised(32, 24, 3);
-  for (const auto [format, tol] : {std::pair{PcdFormat::binary, 0.0f}, std::pair{PcdFormat::binary_compressed, 0.0f},
+  for (const auto& [format, tol] : {std::pair{PcdFormat::binary, 0.0f}, std::pair{PcdFormat::binary_compressed, 0.0f},
                                    std::pair{PcdFormat::ascii, 1e-5f}}) {
     const std::string path = temp_path("org.pcd");
     write_pcd(path, c, format);

@@ -51,14 +51,14 @@ class YamlMap {
   const std::string& path() const { return path_; }
 
  private:
-  const YAML::Node& child(const std::string& key) const;
+  // By value: assigning to a YAML::Node would overwrite the node it refers to.
+  YAML::Node child(const std::string& key) const;
   std::string key_path(const std::string& key) const;
 
   YAML::Node node_;
   std::shared_ptr<const std::string> source_;
   std::string path_;
   mutable std::set<std::string> asked_;
-  mutable YAML::Node child_;
 };
 
 }  // namespace ara::core

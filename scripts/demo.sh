@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The README's main job on the embedded default data: renders every named view of every world in
+# worlds/ with the simulated RGB-D camera and writes the clouds, colour images and labels to out/demo/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+ara="${ARA_BUILD_DIR:-build}/bin/ara"
+out=out/demo
+mkdir -p "$out"
+for world in worlds/*.yaml; do
+  name=$(basename "$world" .yaml)
+  "$ara" world --world "$world"
+  for view in $("$ara" world --world "$world" --list-views); do
+    "$ara" render --world "$world" --view "$view" --config config/camera.yaml \
+      --out "$out/${name}_${view}.pcd" --rgb "$out/${name}_${view}.png" --labels "$out/${name}_${view}_labels.png"
+  done
+done
+echo "demo: wrote $(ls "$out" | wc -l) files to $out/"

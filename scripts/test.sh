@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The README's test command: install, build, run every test suite, then a short benchmark smoke run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+build_dir="${ARA_BUILD_DIR:-build}"
+(cd "$build_dir" && ctest --output-on-failure -j"$(nproc)")
+echo "benchmark smoke run (not a measurement):"
+"$build_dir/bin/ara" --json bench render --frames 3 --members 10

@@ -1,0 +1,251 @@
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+#include <opencv2/aruco.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "ara/core/config.hpp"
+#include "ara/core/error.hpp"
+#include "ara/core/pose.hpp"
+#include "ara/world/builders.hpp"
+#include "ara/world/corrosion.hpp"
+#include "ara/world/rgbd_camera.hpp"
+
+using namespace ara;
+
+namespace {
+// A camera looking straight down (optical z = world -z) from height h above the origin.
+Eigen::Isometry3d looking_down(double h, double x = 0, double y = 0) {
+  return core::look_at({x, y, h}, {x, y, 0}, {1, 0, 0});
+}
+
+world::World single_plate(std::vector<core::Polygon2> holes = {}, std::optional<world::Corrosion> c = std::nullopt) {
+  world::World w;
+  w.members.push_back(world::plate("plate", Eigen::Isometry3d::Identity(), 2.0, 2.0, 0.01, std::move(holes), c));
+  return w;
+}
+
+world::CameraModel noiseless() {
+  world::CameraModel m;
+  m.noise.enabled = false;
+  return m;
+}
+}  // namespace
+
+TEST(RgbdCamera, PlaneRendersAtItsDistanceWithoutNoise) {
+  const world::RgbdCamera cam(single_plate(), noiseless());
+  for (const double h : {0.5, 0.7, 1.3}) {
+    const world::RgbdFrame f = cam.render(looking_down(h), 1);
+    ASSERT_EQ(f.cloud.width, 640);
+    ASSERT_EQ(f.cloud.height, 480);
+    std::size_t valid = 0;
+    for (const auto& p : f.cloud.points) {
+      if (!p.allFinite()) continue;
+      ++valid;
+      ASSERT_NEAR(p.z(), h, 2e-6 * h);  // float storage of an exact intersection
+    }
+    // At these heights the 2 x 2 m plate fills the whole image.
+    EXPECT_EQ(valid, 640u * 480u) << h;
+  }
+}
+
+TEST(RgbdCamera, DepthNoiseFollowsTheModel) {
+  const world::CameraModel model;  // noise on
+  const world::RgbdCamera cam(single_plate(), model);
+  for (const double h : {0.6, 1.5}) {
+    const world::RgbdFrame f = cam.render(looking_down(h), 3);
+    double sum = 0, sum2 = 0;
+    std::size_t n = 0;
+    for (const auto& p : f.cloud.points) {
+      if (!p.allFinite()) continue;
+      const double e = p.z() - h;
+      sum += e, sum2 += e * e, ++n;
+    }
+    const double mean = sum / n, sigma = std::sqrt(sum2 / n - mean * mean);
+    const double expected = model.noise.sigma(h);
+    SCOPED_TRACE(testing::Message() << "h " << h << " seed 3");
+    EXPECT_NEAR(mean, 0.0, 5 * expected / std::sqrt(static_cast<double>(n)));
+    EXPECT_NEAR(sigma, expected, 0.02 * expected);
+  }
+}
+
+TEST(RgbdCamera, EveryValidPixelLiesOnItsPinholeRay) {
+  const world::World w = world::load_world(std::string(ARA_SOURCE_DIR) + "/worlds/girder.yaml");
+  const world::RgbdCamera cam(w, world::CameraModel{});
+  const core::CameraIntrinsics& k = cam.model().intrinsics;
+  for (const auto& view : w.views) {
+    const world::RgbdFrame f = cam.render(view.T_world_camera, 5);
+    std::size_t valid = 0;
+    for (int v = 0; v < k.height; ++v)
+      for (int u = 0; u < k.width; ++u) {
+        const Eigen::Vector3f& p = f.cloud.at(u, v);
+        if (!p.allFinite()) continue;
+        ++valid;
+        const Eigen::Vector3d ray = k.ray(u, v);
+        ASSERT_LE((p.cast<double>() - p.z() * ray).norm(), 1e-6) << view.name << " " << u << "," << v;
+        ASSERT_GE(p.z(), cam.model().min_range - 0.05);
+      }
+    EXPECT_GT(valid, 10000u) << view.name;
+  }
+}
+
+TEST(RgbdCamera, HoleRendersAsNaNWithItsOutline) {
+  // A square hole and a round hole; nothing below the plate, so the holes see nothing.
+  const std::vector<core::Polygon2> holes = {world::rectangle({0.05, 0.02}, {0.12, 0.08}),
+                                             world::circle({-0.1, -0.06}, 0.03, 32)};
+  const world::World w = single_plate(holes);
+  const world::RgbdCamera cam(w, noiseless());
+  const Eigen::Isometry3d T = looking_down(0.6, 0.01, -0.01);
+  const world::RgbdFrame f = cam.render(T, 1);
+  const core::CameraIntrinsics& k = cam.model().intrinsics;
+  const double pixel = 0.6 / k.fx;  // m per pixel on the plate
+  int checked = 0, hole_pixels = 0;
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 0; u < k.width; ++u) {
+      // Where the pixel's ray meets the plane z = 0.
+      const Eigen::Vector3d d = T.linear() * k.ray(u, v);
+      const Eigen::Vector3d hit = T.translation() + (-T.translation().z() / d.z()) * d;
+      const Eigen::Vector2d xy = hit.head<2>();
+      // Near an edge a ray may see the hole's inner wall, down to the plate's underside (thickness).
+      const double slope = d.head<2>().norm() / std::abs(d.z());
+      if (w.members[0].face.distance_to_boundary(xy) < 2 * pixel + w.members[0].thickness * slope) continue;
+      ++checked;
+      const bool on_steel = w.members[0].face.contains(xy);
+      hole_pixels += on_steel ? 0 : 1;
+      ASSERT_EQ(f.cloud.at(u, v).allFinite(), on_steel) << u << "," << v;
+      ASSERT_EQ(f.label[static_cast<std::size_t>(v) * k.width + u] != 0, on_steel) << u << "," << v;
+    }
+  EXPECT_GT(checked, 600000 / 2);
+  // The two holes' areas in pixels, less the edge band: thousands of pixels.
+  EXPECT_GT(hole_pixels, 5000);
+}
+
+TEST(RgbdCamera, ColourAndLabelsAgreeWithTheCorrosionMask) {
+  const world::World w = world::load_world(std::string(ARA_SOURCE_DIR) + "/worlds/two_slabs.yaml");
+  const world::RgbdCamera cam(w, noiseless());
+  // Ground truth built independently from the world's members.
+  std::vector<core::RegionRaster> rasters;
+  std::vector<world::FaceTexture> masks;
+  for (const auto& m : w.members) {
+    rasters.emplace_back(m.face, world::kFaceTexel);
+    masks.emplace_back(rasters.back(), m.corrosion, 0);
+  }
+  for (const char* view : {"robot_floor", "robot_wall", "overview"}) {
+    const Eigen::Isometry3d T = w.view(view).T_world_camera;
+    const world::RgbdFrame f = cam.render(T, 2);
+    std::size_t rust = 0, paint = 0, label_mismatch = 0, colour_mismatch = 0, on_marker = 0;
+    for (std::size_t i = 0; i < f.label.size(); ++i) {
+      const std::uint16_t id = f.label[i] & ~world::kDefectBit;
+      const bool defect = f.label[i] & world::kDefectBit;
+      const auto& p = f.cloud.points[i];
+      if (id == 0 || !p.allFinite()) continue;
+      const world::Member& m = w.members[id - 1];
+      const Eigen::Vector3d q = world::to_member(m, T * p.cast<double>());
+      if (std::abs(q.z()) > 1e-4) continue;  // a side wall
+      const Eigen::Vector2d xy = q.head<2>();
+      bool under_marker = false;
+      for (const auto& mk : w.markers)
+        under_marker |= mk.member == m.name && (xy - mk.xy).lpNorm<Eigen::Infinity>() < mk.size / 2 * 8 / 6 + 1e-3;
+      if (under_marker) {  // the decal, with its quiet zone, and a 1 mm band around it
+        if ((xy - w.markers[0].xy).lpNorm<Eigen::Infinity>() < w.markers[0].size / 2 * 8 / 6 - 1e-3) {
+          ++on_marker;
+          EXPECT_FALSE(defect);
+        }
+        continue;
+      }
+      label_mismatch += defect != masks[id - 1].defect_at(xy);
+      const std::uint8_t* c = &f.rgb.data[3 * i];
+      const int redness = static_cast<int>(c[0]) - static_cast<int>(c[2]);
+      colour_mismatch += defect ? (redness < 15) : (redness > 5);
+      (defect ? rust : paint)++;
+    }
+    SCOPED_TRACE(view);
+    EXPECT_GT(rust, 1000u);
+    EXPECT_GT(paint, 1000u);
+    // Hit points are read back from float coordinates: a point within ~1e-7 m of a texel border may
+    // land in the neighbouring texel.
+    EXPECT_LE(label_mismatch, (rust + paint) / 2000);
+    EXPECT_EQ(colour_mismatch, 0u);
+    if (std::string(view) != "robot_wall") {
+      EXPECT_GT(on_marker, 50u);
+    }
+  }
+}
+
+TEST(RgbdCamera, SameSeedSameFrameOtherSeedOtherNoise) {
+  const world::RgbdCamera cam(single_plate(), world::CameraModel{});
+  const auto a = cam.render(looking_down(0.8), 11);
+  const auto b = cam.render(looking_down(0.8), 11);
+  const auto c = cam.render(looking_down(0.8), 12);
+  EXPECT_EQ(std::memcmp(a.cloud.points.data(), b.cloud.points.data(), a.cloud.size() * sizeof(Eigen::Vector3f)), 0);
+  EXPECT_EQ(a.rgb.data, b.rgb.data);
+  EXPECT_NE(std::memcmp(a.cloud.points.data(), c.cloud.points.data(), a.cloud.size() * sizeof(Eigen::Vector3f)), 0);
+}
+
+TEST(RgbdCamera, RangeAndDropout) {
+  world::CameraModel m = noiseless();
+  m.dropout = 0.2;
+  const world::RgbdCamera cam(single_plate(), m);
+  const auto f = cam.render(looking_down(1.0), 4);
+  const double valid = static_cast<double>(f.cloud.finite_count()) / f.cloud.size();
+  EXPECT_NEAR(valid, 0.8, 0.01);
+  // Beyond the maximum range every depth is NaN, but the labels still say what was hit.
+  const auto far = cam.render(looking_down(3.6), 4);
+  EXPECT_EQ(far.cloud.finite_count(), 0u);
+  EXPECT_GT(std::count_if(far.label.begin(), far.label.end(), [](auto l) { return l != 0; }), 90000);  // ~317 x 317 px
+  // Closer than the minimum range, too.
+  EXPECT_EQ(cam.render(looking_down(0.3), 4).cloud.finite_count(), 0u);
+}
+
+TEST(RgbdCamera, BadInputIsRejected) {
+  const world::RgbdCamera cam(single_plate(), world::CameraModel{});
+  Eigen::Isometry3d bad = looking_down(1.0);
+  bad.translation().x() = std::nan("");
+  EXPECT_THROW(cam.render(bad, 1), core::InputError);
+  world::CameraModel m;
+  m.dropout = 1.5;
+  EXPECT_THROW(world::RgbdCamera(single_plate(), m), core::ParameterError);
+  m = world::CameraModel{};
+  m.max_range = 0.1;
+  EXPECT_THROW(world::RgbdCamera(single_plate(), m), core::ParameterError);
+  const auto yaml = core::YamlMap::parse("noise: {sigma: 1}\n", "cam.yaml");
+  try {
+    world::CameraModel::from_yaml(yaml);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key 'sigma'"), std::string::npos) << e.what();
+  }
+  const world::CameraModel loaded = world::CameraModel::load(std::string(ARA_SOURCE_DIR) + "/config/camera.yaml");
+  EXPECT_DOUBLE_EQ(loaded.intrinsics.fx, 570.3);
+  EXPECT_TRUE(loaded.noise.enabled);
+}
+
+// The decal is drawn the right way round: OpenCV's detector finds the marker's id in the rendered
+// colour image, at the pixel where the camera model projects the marker's centre.
+TEST(RgbdCamera, MarkerDecalIsDetectedByOpenCv) {
+  const world::World w = world::load_world(std::string(ARA_SOURCE_DIR) + "/worlds/two_slabs.yaml");
+  const world::RgbdCamera cam(w, world::CameraModel{});
+  const Eigen::Isometry3d T = w.view("robot_floor").T_world_camera;
+  const world::RgbdFrame f = cam.render(T, 1);
+  cv::Mat rgb(f.rgb.height, f.rgb.width, CV_8UC3, const_cast<std::uint8_t*>(f.rgb.data.data()));
+  cv::Mat gray;
+  cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
+  std::vector<int> ids;
+  std::vector<std::vector<cv::Point2f>> corners;
+  auto params = cv::aruco::DetectorParameters::create();
+  params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  cv::aruco::detectMarkers(gray, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50), corners, ids, params);
+  ASSERT_EQ(ids.size(), 1u);
+  EXPECT_EQ(ids[0], w.markers[0].id);
+  // OpenCV orders corners clockwise from the marker's top-left: (-s/2, s/2), (s/2, s/2), (s/2, -s/2), (-s/2, -s/2).
+  const world::Member& floor = w.members[w.member_index(w.markers[0].member)];
+  const double h = w.markers[0].size / 2;
+  const Eigen::Vector2d local[4] = {{-h, h}, {h, h}, {h, -h}, {-h, -h}};
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector2d xy = w.markers[0].xy + local[i];
+    const Eigen::Vector2d expected = cam.model().intrinsics.project(T.inverse() * (floor.pose * Eigen::Vector3d(xy.x(), xy.y(), 0)));
+    EXPECT_NEAR(corners[0][i].x, expected.x(), 0.75) << "corner " << i;
+    EXPECT_NEAR(corners[0][i].y, expected.y(), 0.75) << "corner " << i;
+  }
+}
