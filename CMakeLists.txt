@@ -33,6 +33,7 @@ include(cmake/ara_module.cmake)
 
 add_subdirectory(src/core)
 add_subdirectory(src/world)
+add_subdirectory(src/perception)
 add_subdirectory(bench)
 add_subdirectory(apps/ara)
 

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   std::function<void()> run;
   ara::app::add_world_verb(app, out, run);
   ara::app::add_render_verb(app, out, run);
+  ara::app::add_perceive_verb(app, out, run);
   ara::app::add_bench_verb(app, out, run);
   try {
     app.parse(argc, argv);

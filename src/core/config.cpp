@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "ara/core/error.hpp"
+#include "ara/core/pose.hpp"
 
 namespace ara::core {
 namespace {
@@ -210,6 +211,24 @@ void YamlMap::finish() const {
     throw InputError(fmt::format("{}: {}: unknown key '{}' (known keys: {})", mark_of(*source_, kv.first),
                                  path_.empty() ? "top level" : path_, key, known));
   }
+}
+
+Eigen::Isometry3d read_pose(const YamlMap& map) {
+  Eigen::Isometry3d pose;
+  if (map.has("eye") || map.has("target")) {
+    const Eigen::Vector3d eye = map.get<Eigen::Vector3d>("eye");
+    const Eigen::Vector3d target = map.get<Eigen::Vector3d>("target");
+    const Eigen::Vector3d up = map.get_or<Eigen::Vector3d>("up", Eigen::Vector3d::UnitZ());
+    try {
+      pose = look_at(eye, target, up);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", map.where("eye"), e.what()));
+    }
+  } else {
+    pose = pose_from_xyz_rpy(map.get<Eigen::Vector3d>("xyz"), map.get_or<Eigen::Vector3d>("rpy", Eigen::Vector3d::Zero()));
+  }
+  map.finish();
+  return pose;
 }
 
 }  // namespace ara::core

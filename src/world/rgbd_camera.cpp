@@ -100,25 +100,25 @@ CameraModel CameraModel::from_yaml(const core::YamlMap& map) {
   CameraModel m;
   if (map.has("intrinsics")) {
     const core::YamlMap k = map.map("intrinsics");
-    m.intrinsics.width = k.get_or<int>("width", m.intrinsics.width);
-    m.intrinsics.height = k.get_or<int>("height", m.intrinsics.height);
-    m.intrinsics.fx = k.get_or<double>("fx", m.intrinsics.fx);
-    m.intrinsics.fy = k.get_or<double>("fy", m.intrinsics.fy);
-    m.intrinsics.cx = k.get_or<double>("cx", m.intrinsics.cx);
-    m.intrinsics.cy = k.get_or<double>("cy", m.intrinsics.cy);
+    k.read("width", m.intrinsics.width);
+    k.read("height", m.intrinsics.height);
+    k.read("fx", m.intrinsics.fx);
+    k.read("fy", m.intrinsics.fy);
+    k.read("cx", m.intrinsics.cx);
+    k.read("cy", m.intrinsics.cy);
     k.finish();
   }
   if (map.has("noise")) {
     const core::YamlMap n = map.map("noise");
-    m.noise.enabled = n.get_or<bool>("enabled", m.noise.enabled);
-    m.noise.base = n.get_or<double>("base", m.noise.base);
-    m.noise.quadratic = n.get_or<double>("quadratic", m.noise.quadratic);
-    m.noise.reference = n.get_or<double>("reference", m.noise.reference);
+    n.read("enabled", m.noise.enabled);
+    n.read("base", m.noise.base);
+    n.read("quadratic", m.noise.quadratic);
+    n.read("reference", m.noise.reference);
     n.finish();
   }
-  m.min_range = map.get_or<double>("min_range", m.min_range);
-  m.max_range = map.get_or<double>("max_range", m.max_range);
-  m.dropout = map.get_or<double>("dropout", m.dropout);
+  map.read("min_range", m.min_range);
+  map.read("max_range", m.max_range);
+  map.read("dropout", m.dropout);
   map.finish();
   m.validate();
   return m;

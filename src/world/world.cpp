@@ -88,13 +88,7 @@ void validate(const World& world) {
 
 namespace {
 
-Eigen::Isometry3d read_pose(const core::YamlMap& map) {
-  const core::YamlMap pose = map.map("pose");
-  const Eigen::Vector3d xyz = pose.get<Eigen::Vector3d>("xyz");
-  const Eigen::Vector3d rpy = pose.get_or<Eigen::Vector3d>("rpy", Eigen::Vector3d::Zero());
-  pose.finish();
-  return core::pose_from_xyz_rpy(xyz, rpy);
-}
+Eigen::Isometry3d read_member_pose(const core::YamlMap& map) { return core::read_pose(map.map("pose")); }
 
 std::optional<Corrosion> read_corrosion(const core::YamlMap& map) {
   if (!map.has("corrosion")) return std::nullopt;
@@ -110,7 +104,7 @@ std::optional<Corrosion> read_corrosion(const core::YamlMap& map) {
 Member read_member(const core::YamlMap& m) {
   Member out;
   out.name = m.get<std::string>("name");
-  out.pose = read_pose(m);
+  out.pose = read_member_pose(m);
   out.face.outline = m.get<core::Polygon2>("outline");
   out.face.holes = m.get_or<std::vector<core::Polygon2>>("holes", {});
   out.thickness = m.get<double>("thickness");
@@ -133,7 +127,7 @@ std::vector<core::Polygon2> read_bolt_holes(const core::YamlMap& s) {
 std::vector<Member> read_shape(const core::YamlMap& s) {
   const std::string type = s.get<std::string>("type");
   const std::string name = s.get<std::string>("name");
-  const Eigen::Isometry3d pose = read_pose(s);
+  const Eigen::Isometry3d pose = read_member_pose(s);
   const auto corrosion = read_corrosion(s);
   std::vector<Member> out;
   if (type == "plate") {
@@ -182,18 +176,11 @@ View read_view(const core::YamlMap& m) {
   View v;
   v.name = m.get<std::string>("name");
   if (m.has("pose")) {
-    v.T_world_camera = read_pose(m);
+    v.T_world_camera = read_member_pose(m);
+    m.finish();
   } else {
-    const Eigen::Vector3d eye = m.get<Eigen::Vector3d>("eye");
-    const Eigen::Vector3d target = m.get<Eigen::Vector3d>("target");
-    const Eigen::Vector3d up = m.get_or<Eigen::Vector3d>("up", Eigen::Vector3d::UnitZ());
-    try {
-      v.T_world_camera = core::look_at(eye, target, up);
-    } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: {}", m.where("eye"), e.what()));
-    }
+    v.T_world_camera = core::read_pose(m);  // inline eye, target, up (finishes the map)
   }
-  m.finish();
   return v;
 }
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <yaml-cpp/yaml.h>
 
 #include "ara/core/polygon.hpp"
@@ -39,6 +39,11 @@ class YamlMap {
   T get_or(const std::string& key, const T& fallback) const {
     return has(key) ? get<T>(key) : fallback;
   }
+  /// Overwrites `field` with the key's value when the key is present (optional keys with defaults).
+  template <class T>
+  void read(const std::string& key, T& field) const {
+    if (has(key)) field = get<T>(key);
+  }
   /// A nested mapping (required).
   YamlMap map(const std::string& key) const;
   /// A sequence of mappings; an absent key gives an empty list when `required` is false.
@@ -60,5 +65,9 @@ class YamlMap {
   std::string path_;
   mutable std::set<std::string> asked_;
 };
+
+/// A pose written either as {xyz: [..], rpy: [..]} (rpy fixed-axis X-Y-Z, rad, optional) or, for a
+/// camera's optical frame, as {eye: [..], target: [..], up: [..]} (up optional, default +z).
+Eigen::Isometry3d read_pose(const YamlMap& map);
 
 }  // namespace ara::core

@@ -1,0 +1,119 @@
+// ara perceive: the switching control's decision for one cloud (a PCD file, or a world rendered from
+// a camera pose); ara eval perception: accuracy over the seeded ground-truth scenes.
+#include <fmt/format.h>
+
+#include "ara/core/cloud_io.hpp"
+#include "ara/core/error.hpp"
+#include "ara/core/pose.hpp"
+#include "ara/perception/switching.hpp"
+#include "ara/world/rgbd_camera.hpp"
+#include "cli.hpp"
+#include "perception_eval.hpp"
+#include "perception_viz.hpp"
+
+namespace ara::app {
+namespace {
+struct PerceiveArgs {
+  std::string cloud;
+  std::string world;
+  std::vector<double> camera;
+  std::string view;
+  std::vector<double> extrinsics;
+  std::vector<double> roi_z;
+  std::string config;
+  std::string camera_config;
+  std::string viz;
+  std::uint64_t seed = 1;
+};
+
+std::string summary(const perception::Decision& d) {
+  std::string s = fmt::format("mode {} (paper: S = {}, S_pa {} S_am {} S_hc {})\n", perception::to_string(d.mode),
+                              d.paper.switch_on, d.paper.plane_available, d.paper.area_available, d.paper.height_available);
+  if (d.target)
+    s += fmt::format("target {} (margin {:.3f} m)\n", core::format_pose(d.target->pose), d.target->margin_m);
+  for (const auto& r : d.reasons) s += "  " + r + "\n";
+  s += fmt::format("  {:.2f} ms total", d.timing.total_ms);
+  return s;
+}
+}  // namespace
+
+void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
+  auto a = std::make_shared<PerceiveArgs>();
+  CLI::App* cmd = app.add_subcommand("perceive", "switching-control decision (mobile / inchworm / none) for one cloud");
+  cmd->add_option("cloud", a->cloud, "point cloud (PCD) in the camera's optical frame");
+  cmd->add_option("--world", a->world, "render this world instead of reading a PCD");
+  add_pose_option(*cmd, "--camera", a->camera, "with --world: T_world_camera of the optical frame");
+  cmd->add_option("--view", a->view, "with --world: a named view instead of --camera");
+  add_pose_option(*cmd, "--extrinsics", a->extrinsics, "T_base_camera of the optical frame")->required();
+  cmd->add_option("--roi-z", a->roi_z, "pass-through limits on camera z (m)")->expected(2)->type_name("MIN MAX");
+  cmd->add_option("--config", a->config, "perception parameters (YAML, see config/perception.yaml)");
+  cmd->add_option("--camera-config", a->camera_config, "with --world: camera model (config/camera.yaml)");
+  cmd->add_option("--seed", a->seed, "with --world: noise seed")->capture_default_str();
+  cmd->add_option("--viz", a->viz, "draw the paper's Fig. 11 and 12 for this frame (PNG)");
+  cmd->callback([a, &out, &run] {
+    run = [a, &out] {
+      perception::SwitchingParams params =
+          a->config.empty() ? perception::SwitchingParams{} : perception::SwitchingParams::load(a->config);
+      if (!a->roi_z.empty()) {
+        params.preprocess.pass_axis = 2;
+        params.preprocess.pass_min = a->roi_z[0];
+        params.preprocess.pass_max = a->roi_z[1];
+        params.validate();
+      }
+      const Eigen::Isometry3d T_base_camera = core::pose_from_7(a->extrinsics);
+      core::Cloud cloud;
+      if (!a->world.empty()) {
+        if (!a->cloud.empty()) throw core::InputError("perceive: give a CLOUD or --world, not both");
+        world::World w = world::load_world(a->world);
+        Eigen::Isometry3d T_world_camera;
+        if (!a->camera.empty())
+          T_world_camera = core::pose_from_7(a->camera);
+        else if (!a->view.empty())
+          T_world_camera = w.view(a->view).T_world_camera;
+        else
+          throw core::InputError("perceive --world: give --camera X Y Z QX QY QZ QW or --view NAME");
+        const world::CameraModel model =
+            a->camera_config.empty() ? world::CameraModel{} : world::CameraModel::load(a->camera_config);
+        cloud = world::RgbdCamera(std::move(w), model).render(T_world_camera, a->seed).cloud;
+      } else if (!a->cloud.empty()) {
+        cloud = core::read_pcd(a->cloud);
+      } else {
+        throw core::InputError("perceive: give a CLOUD.pcd or --world W.yaml");
+      }
+      perception::SwitchingPerception perception(params);
+      const perception::Decision& d = perception.perceive(cloud, T_base_camera);
+      if (!a->viz.empty()) draw_decision(a->viz, perception, T_base_camera);
+      out.emit(bench::decision_json(d), summary(d));
+    };
+  });
+
+  auto e = std::make_shared<bench::EvalOptions>();
+  auto config = std::make_shared<std::string>();
+  auto robot = std::make_shared<std::string>("config/robot.yaml");
+  CLI::App* eval = app.add_subcommand("eval", "accuracy against ground truth");
+  eval->require_subcommand(1);
+  CLI::App* ep = eval->add_subcommand("perception", "ours and the paper's method over the seeded scene suite");
+  ep->add_option("--seed", e->seed, "scene and noise seed")->capture_default_str();
+  ep->add_option("--config", *config, "perception parameters (YAML)");
+  ep->add_option("--robot", *robot, "robot facts: the camera mount (YAML)")->capture_default_str();
+  ep->callback([e, config, robot, &out, &run] {
+    run = [e, config, robot, &out] {
+      if (!config->empty()) e->params = perception::SwitchingParams::load(*config);
+      e->robot_yaml = *robot;
+      const nlohmann::json r = bench::summarise(bench::evaluate_scenes(*e));
+      std::string human = fmt::format("{} scenes (seed {})\n", r["scenes"].get<int>(), e->seed);
+      for (const char* m : {"ours", "paper"})
+        human += fmt::format("  {:5}: accuracy {:.3f}, unsafe landings {}, missed {}, normal error median {:.2f} deg, centroid error median {:.1f} mm\n",
+                             m, r[m]["decision_accuracy"].get<double>(), r[m]["unsafe_landings"].get<int>(),
+                             r[m]["missed_landings"].get<int>(), r[m]["normal_error_deg"]["median"].get<double>(),
+                             r[m]["centroid_error_mm"]["median"].get<double>());
+      for (const auto& s : r["per_scene"])
+        if (!s["ours_correct"].get<bool>())
+          human += fmt::format("  ours wrong: {} expected {} got {}\n", s["name"].get<std::string>(),
+                               s["expected"].get<std::string>(), s["ours"].get<std::string>());
+      out.emit(r, human);
+    };
+  });
+}
+
+}  // namespace ara::app

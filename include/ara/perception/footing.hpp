@@ -1,0 +1,44 @@
+#pragma once
+// Our footing check (better than the paper's Algorithm 2): every placement, position and yaw, of the
+// foot's footprint that the plane's points support, with its clearance to the nearest unsupported
+// point, and the best ones.
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "ara/perception/planes.hpp"
+
+namespace ara::perception {
+
+struct FootingParams {
+  double length = 0.28;          // m, footprint along the foot's x that steel must support
+  double width = 0.24;           // m, across
+  double cell = 0.005;           // m, support grid cell (the voxel leaf)
+  double hole_close = 0.012;     // m, holes and slits narrower than this are closed (sensor dropout), wider ones are not
+  double safety_margin = 0.01;   // m, clearance a placement needs beyond the footprint, after the grid's slack
+  double yaw_step_deg = 15.0;    // yaw sampling over [0, 180) deg (the footprint is symmetric)
+  double margin_saturation = 0.04;  // m, clearances above this rank equal; then nearer the reference wins
+  double candidate_separation = 0.08;  // m, placements reported on one surface are at least this far apart
+  int max_candidates_per_surface = 4;
+
+  /// Throws ParameterError naming the field.
+  void validate() const;
+};
+
+/// A supported placement in the cloud's frame.
+struct Footprint {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // origin: footprint centre on the plane; z: normal; x: foot length
+  double margin_m = 0.0;  // clearance from the footprint's edge to the nearest unsupported point (conservative)
+  int surface = -1;
+};
+
+/// Reusable buffers; one call per surface.
+class FootingFinder {
+ public:
+  /// Supported placements on `surface`, best first: clearance (saturated), then distance to
+  /// `reference` (a point in the cloud's frame, e.g. the robot). Appends to `out`.
+  void find(const Surface& surface, int surface_index, const FootingParams& params, const Eigen::Vector3d& reference,
+            std::vector<Footprint>& out);
+};
+
+}  // namespace ara::perception

@@ -1,0 +1,50 @@
+#pragma once
+// Pre-processing of an RGB-D cloud: NaN/Inf removal, pass-through filter and voxel downsampling in
+// one pass over the points (the paper's pass-through filtering and downsampling, section III-A).
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ara/core/cloud.hpp"
+
+namespace ara::perception {
+
+using Points = std::vector<Eigen::Vector3f>;
+
+struct PreprocessParams {
+  int pass_axis = 2;        // axis of the pass-through filter in the cloud's frame: 0 x, 1 y, 2 z
+  // m, keep points with pass_min <= p[axis] <= pass_max. The real robot used [0.5, 0.72] with its
+  // camera mount; with ours (config/robot.yaml) that band is only 0.31 m deep on level steel, too
+  // little to see a landing 7 cm lower whole, so ours is [0.45, 1.0].
+  double pass_min = 0.45;
+  double pass_max = 1.0;
+  double voxel_leaf = 0.005;  // m, cube side of the voxel grid; <= 0 disables downsampling
+  double max_abs_coordinate = 100.0;  // m, points beyond are dropped as corrupt
+
+  /// Throws ParameterError naming the field.
+  void validate() const;
+};
+
+/// Reusable buffers so that steady-state frames allocate nothing.
+class VoxelGrid {
+ public:
+  /// Filters `cloud` and writes the voxel centroids (PCL VoxelGrid semantics: the mean of the points
+  /// in each occupied voxel) to `out`, in order of first occurrence. Returns the number of points
+  /// that passed the filters before downsampling.
+  std::size_t filter(const core::Cloud& cloud, const PreprocessParams& params, Points& out);
+
+ private:
+  struct Slot {
+    std::uint64_t key = 0;
+    std::uint32_t generation = 0;
+    std::uint32_t count = 0;
+    double sum[3] = {0, 0, 0};
+    std::uint32_t output = 0;  // index into the voxel list
+  };
+  std::vector<Slot> slots_;
+  std::vector<std::uint32_t> used_;  // slots touched this frame, in first-occurrence order
+  std::uint32_t generation_ = 0;
+};
+
+}  // namespace ara::perception

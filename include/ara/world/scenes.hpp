@@ -1,0 +1,36 @@
+#pragma once
+// Seeded perception scenes whose right answer is known by construction: a world, where the robot
+// stands, and what the switching control should decide there.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "ara/world/world.hpp"
+
+namespace ara::world {
+
+struct PerceptionScene {
+  std::string name;
+  std::string kind;                      // continuing, lower_plate, wall, narrow_flange, l_shape, bolt_holes, tilted, nothing, clutter
+  World world;
+  Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();  // the standing foot's sole
+  std::string expected_mode;             // "mobile", "inchworm" or "none"
+  std::vector<std::string> landing_members;  // members a correct landing lies on (empty for none)
+};
+
+/// The camera mount of config/robot.yaml (T_base_camera); throws InputError when the file is bad.
+Eigen::Isometry3d load_camera_mount(const std::string& robot_yaml);
+
+/// At least 40 scenes over the kinds above, sizes and placements drawn from `seed`. The expected
+/// answers assume the camera mount of config/robot.yaml and the pass-through range 0.5-0.72 m.
+std::vector<PerceptionScene> perception_scenes(std::uint64_t seed);
+
+/// Ground truth for a footprint of length x width (m) at `pose` (world; z = surface normal): the
+/// member whose top face supports all of it (every point of a 5 mm grid over the rectangle within
+/// `height_tol` of the face and on it, the normals within `angle_tol_deg`), or -1 when none does.
+int supporting_member(const World& world, const Eigen::Isometry3d& pose, double length, double width,
+                      double height_tol = 0.008, double angle_tol_deg = 5.0);
+
+}  // namespace ara::world

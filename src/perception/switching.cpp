@@ -1,0 +1,310 @@
+#include "ara/perception/switching.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "ara/core/config.hpp"
+#include "ara/core/error.hpp"
+#include "ara/core/validate.hpp"
+
+namespace ara::perception {
+
+const char* to_string(Mode mode) {
+  switch (mode) {
+    case Mode::mobile: return "mobile";
+    case Mode::inchworm: return "inchworm";
+    case Mode::none: return "none";
+  }
+  return "none";
+}
+
+void SwitchingParams::validate() const {
+  preprocess.validate();
+  planes.validate();
+  footing.validate();
+  try {
+    boundary.validate();
+    area.validate();
+  } catch (const std::invalid_argument& e) {
+    throw core::ParameterError(e.what());
+  }
+  core::require_finite("base_height", base_height);
+  core::require_non_negative("height_tolerance", height_tolerance);
+  core::require_in_range("attitude_tolerance_deg", attitude_tolerance_deg, 0, 90);
+  core::require_non_negative("continuation_tolerance", continuation_tolerance);
+  camera.validate();
+}
+
+double view_near_limit(const core::CameraIntrinsics& camera, const Eigen::Isometry3d& T_base_camera,
+                       const PreprocessParams& roi, double base_height, double corridor_half_width) {
+  double best = std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d o = T_base_camera.translation();
+  for (int v = 0; v < camera.height; v += 4)
+    for (int u = 0; u < camera.width; u += 4) {
+      const Eigen::Vector3d ray = camera.ray(u, v);
+      const Eigen::Vector3d d = T_base_camera.linear() * ray;
+      if (std::abs(d.z()) < 1e-12) continue;
+      const double t = (base_height - o.z()) / d.z();  // ray z is 1: t is the optical depth
+      if (t <= 0) continue;
+      const Eigen::Vector3d p_cam = t * ray;
+      if (p_cam[roi.pass_axis] < roi.pass_min || p_cam[roi.pass_axis] > roi.pass_max) continue;
+      const Eigen::Vector3d p = o + t * d;
+      if (std::abs(p.y()) <= corridor_half_width) best = std::min(best, p.x());
+    }
+  return best;
+}
+
+SwitchingParams SwitchingParams::from_yaml(const core::YamlMap& map) {
+  SwitchingParams p;
+  if (map.has("preprocess")) {
+    const core::YamlMap m = map.map("preprocess");
+    m.read("pass_axis", p.preprocess.pass_axis);
+    m.read("pass_min", p.preprocess.pass_min);
+    m.read("pass_max", p.preprocess.pass_max);
+    m.read("voxel_leaf", p.preprocess.voxel_leaf);
+    m.read("max_abs_coordinate", p.preprocess.max_abs_coordinate);
+    m.finish();
+  }
+  if (map.has("planes")) {
+    const core::YamlMap m = map.map("planes");
+    m.read("distance_threshold", p.planes.distance_threshold);
+    m.read("max_iterations", p.planes.max_iterations);
+    m.read("confidence", p.planes.confidence);
+    m.read("max_planes", p.planes.max_planes);
+    m.read("min_plane_points", p.planes.min_plane_points);
+    m.read("piece_cell", p.planes.piece_cell);
+    m.read("min_piece_points", p.planes.min_piece_points);
+    m.read("seed", p.planes.seed);
+    m.finish();
+  }
+  if (map.has("boundary")) {
+    const core::YamlMap m = map.map("boundary");
+    m.read("slicing", p.boundary.slicing);
+    m.finish();
+  }
+  if (map.has("area")) {
+    const core::YamlMap m = map.map("area");
+    m.read("n", p.area.n);
+    m.read("m", p.area.m);
+    m.read("t", p.area.t);
+    m.read("length", p.area.length);
+    m.read("width", p.area.width);
+    m.finish();
+  }
+  if (map.has("footing")) {
+    const core::YamlMap m = map.map("footing");
+    m.read("length", p.footing.length);
+    m.read("width", p.footing.width);
+    m.read("cell", p.footing.cell);
+    m.read("hole_close", p.footing.hole_close);
+    m.read("safety_margin", p.footing.safety_margin);
+    m.read("yaw_step_deg", p.footing.yaw_step_deg);
+    m.read("margin_saturation", p.footing.margin_saturation);
+    m.read("candidate_separation", p.footing.candidate_separation);
+    m.read("max_candidates_per_surface", p.footing.max_candidates_per_surface);
+    m.finish();
+  }
+  map.read("base_height", p.base_height);
+  map.read("height_tolerance", p.height_tolerance);
+  map.read("attitude_tolerance_deg", p.attitude_tolerance_deg);
+  map.read("continuation_tolerance", p.continuation_tolerance);
+  if (map.has("camera")) {
+    const core::YamlMap m = map.map("camera");
+    m.read("width", p.camera.width);
+    m.read("height", p.camera.height);
+    m.read("fx", p.camera.fx);
+    m.read("fy", p.camera.fy);
+    m.read("cx", p.camera.cx);
+    m.read("cy", p.camera.cy);
+    m.finish();
+  }
+  map.finish();
+  p.validate();
+  return p;
+}
+
+SwitchingParams SwitchingParams::load(const std::string& path) {
+  const core::YamlMap root = core::YamlMap::load_file(path);
+  const core::YamlMap perception = root.map("perception");
+  root.finish();
+  try {
+    return from_yaml(perception);
+  } catch (const core::ParameterError& e) {
+    throw core::InputError(fmt::format("{}: perception.{}", path, e.what()));
+  }
+}
+
+SwitchingPerception::SwitchingPerception(SwitchingParams params) : params_(std::move(params)) { params_.validate(); }
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+Landing to_base(const Footprint& f, const Eigen::Isometry3d& T) { return Landing{T * f.pose, f.margin_m, f.surface}; }
+
+// Saturated clearance first, then distance to the robot: the footing's own ranking, across surfaces.
+bool better(const Footprint& a, const Footprint& b, double saturation, const Eigen::Vector3d& robot) {
+  const double ma = std::min(a.margin_m, saturation), mb = std::min(b.margin_m, saturation);
+  if (ma != mb) return ma > mb;
+  return (a.pose.translation() - robot).norm() < (b.pose.translation() - robot).norm();
+}
+}  // namespace
+
+const Decision& SwitchingPerception::perceive(const core::Cloud& cloud, const Eigen::Isometry3d& T_base_camera) {
+  if (!T_base_camera.matrix().allFinite()) throw core::InputError("perceive: extrinsics T_base_camera are not finite");
+  const auto t_start = Clock::now();
+  const SwitchingParams& P = params_;
+  Decision& d = decision_;
+  d = Decision{};
+  d.input_points = cloud.size();
+
+  auto t0 = Clock::now();
+  d.filtered_points = voxels_.filter(cloud, P.preprocess, filtered_);
+  d.downsampled_points = filtered_.size();
+  d.timing.preprocess_ms = ms_since(t0);
+  surfaces_.clear();
+  if (cloud.size() == 0) d.reasons.push_back("empty cloud");
+  if (filtered_.size() < 3) {
+    d.reasons.push_back(fmt::format("{} valid points in the region of interest (axis {} in [{}, {}] m): no surface",
+                                    filtered_.size(), P.preprocess.pass_axis, P.preprocess.pass_min, P.preprocess.pass_max));
+    d.reasons.push_back("mode none: no surface offers a supported landing");
+    d.timing.total_ms = ms_since(t_start);
+    return d;
+  }
+
+  t0 = Clock::now();
+  planes_.detect(filtered_, P.planes, surfaces_);
+  d.timing.planes_ms = ms_since(t0);
+
+  if (!near_limit_for_.isApprox(T_base_camera, 1e-12)) {
+    near_limit_x_ = view_near_limit(P.camera, T_base_camera, P.preprocess, P.base_height, P.footing.width / 2);
+    near_limit_for_ = T_base_camera;
+  }
+  d.view_near_limit_x = near_limit_x_;
+  // Reports in the base frame.
+  const Eigen::Matrix3d R = T_base_camera.linear();
+  const double cos_level = std::cos(P.attitude_tolerance_deg * std::numbers::pi / 180.0);
+  for (std::size_t i = 0; i < surfaces_.size(); ++i) {
+    const Surface& s = surfaces_[i];
+    SurfaceReport r;
+    r.centroid = T_base_camera * s.area_centroid;
+    r.mean = T_base_camera * s.centroid;
+    r.normal = R * s.normal;
+    r.inliers = s.inliers.size();
+    r.area_m2 = s.area_m2;
+    r.height_m = r.mean.z() - P.base_height;
+    r.attitude_deg = std::acos(std::clamp(r.normal.z(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+    r.at_base_height = std::abs(r.height_m) <= P.height_tolerance;
+    r.level = r.normal.z() >= cos_level;
+    // Reaches the robot: has points in the foot's corridor at the near limit of the view. The band
+    // between the foot and the nearest point in view is unseen and taken to be continuous.
+    for (const auto& q : s.inliers) {
+      const Eigen::Vector3d b = T_base_camera * q.cast<double>();
+      if (std::abs(b.y()) <= P.footing.width / 2 && b.x() <= near_limit_x_ + P.continuation_tolerance) {
+        r.reaches_robot = true;
+        break;
+      }
+    }
+    d.surfaces.push_back(r);
+  }
+
+  // Ours: every supported placement on every surface.
+  t0 = Clock::now();
+  footprints_.clear();
+  const Eigen::Vector3d robot_in_camera = T_base_camera.inverse().translation();
+  for (std::size_t i = 0; i < surfaces_.size(); ++i) {
+    const std::size_t before = footprints_.size();
+    footing_.find(surfaces_[i], static_cast<int>(i), P.footing, robot_in_camera, footprints_);
+    d.surfaces[i].footprints = static_cast<int>(footprints_.size() - before);
+  }
+  d.timing.footing_ms = ms_since(t0);
+
+  // The paper's S on the largest plane (Eq. 1-4, Algorithms 1 and 2), in the camera frame as the paper does.
+  t0 = Clock::now();
+  PaperResult& paper = d.paper;
+  paper.plane_available = !surfaces_.empty();  // Eq. 2
+  if (paper.plane_available) {
+    std::size_t largest = 0;
+    for (std::size_t i = 1; i < surfaces_.size(); ++i)
+      if (surfaces_[i].inliers.size() > surfaces_[largest].inliers.size()) largest = i;
+    const Surface& s = surfaces_[largest];
+    paper.surface = static_cast<int>(largest);
+    const Points boundary = estimate_boundary(s.inliers, P.boundary);
+    paper.area = check_area(boundary, s.centroid, s.normal, P.area);
+    paper.area_available = paper.area.area_available;
+    paper.height_available = d.surfaces[largest].at_base_height;  // Eq. 3-4
+    paper.switch_on = paper.plane_available && paper.area_available && paper.height_available;  // Eq. 1
+    for (const auto& q : boundary) paper.boundary.push_back((T_base_camera * q.cast<double>()).cast<float>());
+    if (paper.area_available) paper.landing = Landing{T_base_camera * paper.area.pose, -1.0, paper.surface};
+  }
+  d.timing.paper_ms = ms_since(t0);
+
+  // Decision.
+  t0 = Clock::now();
+  int standing = -1;
+  for (std::size_t i = 0; i < surfaces_.size(); ++i) {
+    const SurfaceReport& r = d.surfaces[i];
+    if (r.at_base_height && r.level && r.reaches_robot &&
+        (standing < 0 || r.inliers > d.surfaces[standing].inliers))
+      standing = static_cast<int>(i);
+  }
+  if (standing >= 0) d.surfaces[standing].standing = true;
+  std::sort(footprints_.begin(), footprints_.end(), [&](const Footprint& a, const Footprint& b) {
+    return better(a, b, P.footing.margin_saturation, robot_in_camera);
+  });
+  const Footprint* chosen = nullptr;
+  if (standing >= 0) {
+    for (const auto& f : footprints_)
+      if (f.surface == standing) {
+        chosen = &f;
+        break;
+      }
+  }
+  if (chosen) {
+    d.mode = Mode::mobile;
+    d.reasons.push_back(fmt::format("surface {} continues ahead at base height and level, with a supported footprint: mobile",
+                                    standing));
+  } else {
+    if (standing >= 0)
+      d.reasons.push_back(fmt::format("surface {} continues ahead at base height but no footprint fits on it", standing));
+    else
+      d.reasons.push_back("no surface continues ahead at base height and level");
+    for (const auto& f : footprints_)
+      if (f.surface != standing) {
+        chosen = &f;
+        break;
+      }
+    if (chosen) {
+      d.mode = Mode::inchworm;
+      d.reasons.push_back(fmt::format("surface {} offers a supported landing: inchworm", chosen->surface));
+    } else {
+      d.mode = Mode::none;
+      d.reasons.push_back("mode none: no surface offers a supported landing");
+    }
+  }
+  for (std::size_t i = 0; i < surfaces_.size(); ++i) {
+    const SurfaceReport& r = d.surfaces[i];
+    d.reasons.push_back(fmt::format("surface {}: {} points, {:.3f} m2, height {:+.3f} m{}, attitude {:.1f} deg{}, {}{} placements",
+                                    i, r.inliers, r.area_m2, r.height_m, r.at_base_height ? "" : " (not base height)",
+                                    r.attitude_deg, r.level ? "" : " (not level)",
+                                    r.reaches_robot ? "reaches the robot, " : "", r.footprints));
+  }
+  const int deciding = standing >= 0 ? standing : (chosen ? chosen->surface : -1);
+  d.plane_available = !surfaces_.empty();
+  d.area_available = chosen != nullptr;
+  d.height_available = deciding >= 0 && d.surfaces[deciding].at_base_height && d.surfaces[deciding].level;
+  d.switch_on = d.mode == Mode::mobile;
+  if (chosen) d.target = to_base(*chosen, T_base_camera);
+  for (const auto& f : footprints_)
+    if (&f != chosen) d.candidates.push_back(to_base(f, T_base_camera));
+  d.timing.decision_ms = ms_since(t0);
+  d.timing.total_ms = ms_since(t_start);
+  return d;
+}
+
+}  // namespace ara::perception
