@@ -25,6 +25,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # PCL through pkg-config: Debian's PCLConfig.cmake drags in VTK (and its MPI targets), which we never use.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PCL_IO REQUIRED IMPORTED_TARGET pcl_io>=1.13)
+pkg_check_modules(PCL_SEG REQUIRED IMPORTED_TARGET pcl_segmentation>=1.13 pcl_filters>=1.13 pcl_sample_consensus>=1.13)
 find_package(embree 3 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs aruco)
 find_package(Threads REQUIRED)

@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 
 #include "cli.hpp"
+#include "ara/perception/switching.hpp"
+#include "perception_bench.hpp"
 #include "render_bench.hpp"
 
 namespace ara::app {
@@ -20,6 +22,26 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       out.emit(r, fmt::format("render: median {:.2f} ms/frame over {} frames ({} members, {} triangles, 1 thread, {})",
                               r["median_ms"].get<double>(), r["frames"].get<int>(), r["members"].get<int>(),
                               r["triangles"].get<int>(), r["cpu"].get<std::string>()));
+    };
+  });
+
+  auto popts = std::make_shared<bench::PerceptionBenchOptions>();
+  auto config = std::make_shared<std::string>();
+  CLI::App* perception = bench->add_subcommand("perception", "ours vs the PCL pipeline on the same 640x480 frames, one core");
+  perception->add_option("--seed", popts->seed, "scene and noise seed")->capture_default_str();
+  perception->add_option("--frames", popts->frames, "frames from the scene suite")->capture_default_str()->check(CLI::Range(1, 1000));
+  perception->add_option("--repeats", popts->repeats, "timed runs per frame")->capture_default_str()->check(CLI::Range(1, 1000));
+  perception->add_option("--config", *config, "perception parameters (YAML)");
+  perception->add_option("--robot", popts->robot_yaml, "robot facts: the camera mount (YAML)")->capture_default_str();
+  perception->callback([popts, config, &out, &run] {
+    run = [popts, config, &out] {
+      if (!config->empty()) popts->params = perception::SwitchingParams::load(*config);
+      const nlohmann::json r = bench::bench_perception(*popts);
+      out.emit(r, fmt::format("perception: PCL PassThrough+VoxelGrid+SACSegmentation {:.2f} ms, ours {:.2f} ms (ratio {:.1f}x); "
+                              "our whole decision {:.2f} ms (medians, {} frames x {} runs, 1 thread, {})",
+                              r["pcl_ms"].get<double>(), r["ours_ms"].get<double>(), r["ratio"].get<double>(),
+                              r["ours_total_ms"].get<double>(), r["frames"].get<int>(), r["runs_per_frame"].get<int>(),
+                              r["cpu"].get<std::string>()));
     };
   });
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -24,13 +23,13 @@ template <class T>
 }
 
 // A point in the cloud's best-fit plane coordinates. The cloud's are float (like its points, and half
-// the memory: the per-frame buffers then stay small); arithmetic is in double.
+// the memory, which keeps the per-frame buffers small) unless they would overflow a float; arithmetic
+// is in double.
 template <class T>
 struct P2 {
   T a;
   T b;
 };
-using Coords = std::vector<P2<float>>;
 
 // Twice the signed area of (o, p, q): > 0 when q is left of o -> p.
 template <class T>
@@ -177,7 +176,8 @@ std::pair<int, int> hull_pair(const int* idx, int k, const std::vector<P2<T>>& c
 // across it, |pq|^2 <= (s_q - s_p)^2 + W^2, so only pairs with |s_q - s_p| > g = sqrt(L^2 - W^2) can
 // beat the pair at the two ends of the strip (distance L): points within about W^2 / 2L of the ends.
 // Those are compared by brute force; wide slices go through the convex hull instead.
-std::pair<int, int> slice_farthest_pair(const int* idx, int k, const Coords& c, const P2<double>& dir,
+template <class T>
+std::pair<int, int> slice_farthest_pair(const int* idx, int k, const std::vector<P2<T>>& c, const P2<double>& dir,
                                         Scratch& scratch) {
   if (k <= 3) return brute_force_pair(idx, k, c);
   if (dir.a != 0.0 || dir.b != 0.0) {
@@ -187,9 +187,10 @@ std::pair<int, int> slice_farthest_pair(const int* idx, int k, const Coords& c, 
     double t_min = std::numeric_limits<double>::infinity();
     double t_max = -t_min;
     for (int i = 0; i < k; ++i) {
-      const P2<float>& p = c[idx[i]];
-      scratch.s[i] = p.a * dir.a + p.b * dir.b;
-      const double t = p.b * dir.a - p.a * dir.b;
+      const double a = c[idx[i]].a;
+      const double b = c[idx[i]].b;
+      scratch.s[i] = a * dir.a + b * dir.b;
+      const double t = b * dir.a - a * dir.b;
       t_min = std::min(t_min, t);
       t_max = std::max(t_max, t);
       if (scratch.s[i] < scratch.s[lo]) lo = i;
@@ -226,6 +227,83 @@ std::pair<int, int> slice_farthest_pair(const int* idx, int k, const Coords& c, 
   return hull_pair(idx, k, c, scratch);
 }
 
+// Algorithm 1, lines 6-15, on the finite points `valid` with plane coordinates of type T: marks the
+// two farthest points of every slice in is_boundary (indexed like valid).
+template <class T>
+void slice_and_mark(const Points& plane_points, const std::vector<int>& valid, const Eigen::Vector3d& mean,
+                    const Eigen::Matrix3d& axes, double alpha, std::vector<unsigned char>& is_boundary) {
+  const int count = static_cast<int>(valid.size());
+  const Eigen::Vector3d u = axes.col(2);  // eigenvalues ascending: the two largest span the plane
+  const Eigen::Vector3d v = axes.col(1);
+  std::vector<P2<T>> coords(valid.size());
+  for (int k = 0; k < count; ++k) {
+    const Eigen::Vector3d d = plane_points[valid[k]].cast<double>() - mean;
+    coords[k] = {static_cast<T>(d.dot(u)), static_cast<T>(d.dot(v))};
+  }
+
+  std::vector<int> bucketed(valid.size());
+  std::vector<int> starts;
+  std::vector<int> fill;
+  std::vector<double> keys;
+  Scratch scratch;
+  P2<double> dir{0.0, 0.0};
+  auto process = [&](const int* idx, int k) {
+    const auto [pa, pb] = slice_farthest_pair(idx, k, coords, dir, scratch);  // line 11
+    is_boundary[pa] = 1;                                                      // line 12: B_s = B_s U {A, B}
+    is_boundary[pb] = 1;
+  };
+
+  // Line 6: the planes yz, zx, xy, i.e. slicing along x, y and z.
+  for (int axis = 0; axis < 3; ++axis) {
+    double d_min = plane_points[valid[0]][axis];  // lines 3-4
+    double d_max = d_min;
+    for (const int i : valid) {
+      d_min = std::min(d_min, static_cast<double>(plane_points[i][axis]));
+      d_max = std::max(d_max, static_cast<double>(plane_points[i][axis]));
+    }
+    // Lines 7-10: slice i is centred at sl_i = d_min + i alpha_s and holds [sl_i - alpha_s/2,
+    // sl_i + alpha_s/2). We start at i = 0, not 1: otherwise the points in the first half slice
+    // [d_min, d_min + alpha_s/2), the extremes along this axis, are in no slice. The last slice is
+    // the one holding d_max, as in the paper's loop.
+    const double last_slice = std::floor((d_max - d_min) / alpha + 0.5);
+    // A slice meets the plane along (normal x axis): the slice's direction in plane coordinates.
+    const Eigen::Vector3d along = axes.col(0).cross(Eigen::Vector3d::Unit(axis));
+    const double along_norm = along.norm();
+    dir = along_norm > 1e-3 ? P2<double>{along.dot(u) / along_norm, along.dot(v) / along_norm} : P2<double>{0.0, 0.0};
+    if (last_slice <= 4.0 * count + 64.0) {
+      // Counting sort into slices.
+      const int slices = static_cast<int>(last_slice) + 1;
+      auto slice_of = [&](int k) {
+        const double c = plane_points[valid[k]][axis];
+        // floor by truncation: the value is >= 0.5 and, with last_slice bounded, fits an int.
+        return std::min(slices - 1, static_cast<int>((c - d_min) / alpha + 0.5));
+      };
+      starts.assign(static_cast<std::size_t>(slices) + 1, 0);
+      for (int k = 0; k < count; ++k) ++starts[slice_of(k) + 1];
+      std::partial_sum(starts.begin(), starts.end(), starts.begin());
+      fill.assign(starts.begin(), starts.end() - 1);
+      for (int k = 0; k < count; ++k) bucketed[fill[slice_of(k)]++] = k;
+      for (int s = 0; s < slices; ++s) {
+        const int k = starts[s + 1] - starts[s];
+        if (k > 0) process(bucketed.data() + starts[s], k);
+      }
+    } else {
+      // Sparse clouds (few points over a long range): group by slice key instead of one bucket
+      // per slice, so memory does not grow with the range.
+      keys.resize(valid.size());
+      for (int k = 0; k < count; ++k) keys[k] = std::floor((plane_points[valid[k]][axis] - d_min) / alpha + 0.5);
+      std::iota(bucketed.begin(), bucketed.end(), 0);
+      std::stable_sort(bucketed.begin(), bucketed.end(), [&](int p, int q) { return keys[p] < keys[q]; });
+      for (int begin = 0; begin < count;) {
+        int end = begin + 1;
+        while (end < count && keys[bucketed[end]] == keys[bucketed[begin]]) ++end;
+        process(bucketed.data() + begin, end - begin);
+        begin = end;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void BoundaryParams::validate() const {
@@ -257,13 +335,16 @@ std::pair<int, int> farthest_pair_2d(const std::vector<Eigen::Vector2d>& points)
 
 Points estimate_boundary(const Points& plane_points, const BoundaryParams& params) {
   params.validate();
-  const double alpha = params.slicing;
 
   // NaN / inf points (invalid depth pixels) are skipped.
   std::vector<int> valid;
   valid.reserve(plane_points.size());
+  double max_abs = 0.0;
   for (std::size_t i = 0; i < plane_points.size(); ++i) {
-    if (plane_points[i].allFinite()) valid.push_back(static_cast<int>(i));
+    if (plane_points[i].allFinite()) {
+      valid.push_back(static_cast<int>(i));
+      max_abs = std::max(max_abs, static_cast<double>(plane_points[i].cwiseAbs().maxCoeff()));
+    }
   }
   const int count = static_cast<int>(valid.size());
   if (count < 3) return {};  // no area to bound
@@ -279,76 +360,12 @@ Points estimate_boundary(const Points& plane_points, const BoundaryParams& param
     cov.noalias() += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  const Eigen::Vector3d u = eig.eigenvectors().col(2);  // eigenvalues ascending: the two largest span the plane
-  const Eigen::Vector3d v = eig.eigenvectors().col(1);
-  Coords coords(valid.size());
-  for (int k = 0; k < count; ++k) {
-    const Eigen::Vector3d d = plane_points[valid[k]].cast<double>() - mean;
-    coords[k] = {static_cast<float>(d.dot(u)), static_cast<float>(d.dot(v))};
-  }
 
   std::vector<unsigned char> is_boundary(valid.size(), 0);
-  std::vector<int> bucketed(valid.size());
-  std::vector<int> starts;
-  std::vector<int> fill;
-  std::vector<double> keys;
-  Scratch scratch;
-  P2<double> dir{0.0, 0.0};
-  auto process = [&](const int* idx, int k) {
-    const auto [pa, pb] = slice_farthest_pair(idx, k, coords, dir, scratch);  // Algorithm 1, line 11
-    is_boundary[pa] = 1;                                                     // line 12: B_s = B_s U {A, B}
-    is_boundary[pb] = 1;
-  };
-
-  // Algorithm 1, line 6: the planes yz, zx, xy, i.e. slicing along x, y and z.
-  for (int axis = 0; axis < 3; ++axis) {
-    double d_min = plane_points[valid[0]][axis];  // lines 3-4
-    double d_max = d_min;
-    for (const int i : valid) {
-      d_min = std::min(d_min, static_cast<double>(plane_points[i][axis]));
-      d_max = std::max(d_max, static_cast<double>(plane_points[i][axis]));
-    }
-    // Lines 7-10: slice i is centred at sl_i = d_min + i alpha_s and holds [sl_i - alpha_s/2,
-    // sl_i + alpha_s/2). We start at i = 0, not 1: otherwise the points in the first half slice
-    // [d_min, d_min + alpha_s/2), the extremes along this axis, are never in any slice.
-    const double last_slice = std::floor((d_max - d_min) / alpha + 0.5);
-    // A slice meets the plane along normal x axis; its direction in plane coordinates.
-    const Eigen::Vector3d along = eig.eigenvectors().col(0).cross(Eigen::Vector3d::Unit(axis));
-    dir = along.norm() > 1e-3 ? P2<double>{along.dot(u) / along.norm(), along.dot(v) / along.norm()}
-                                  : P2<double>{0.0, 0.0};
-    if (last_slice <= 4.0 * count + 64.0) {
-      // Counting sort into slices.
-      const int slices = static_cast<int>(last_slice) + 1;
-      auto slice_of = [&](int k) {
-        const double c = plane_points[valid[k]][axis];
-        // floor by truncation: the value is >= 0.5 and, with last_slice bounded, fits an int.
-        return std::min(slices - 1, static_cast<int>((c - d_min) / alpha + 0.5));
-      };
-      starts.assign(static_cast<std::size_t>(slices) + 1, 0);
-      for (int k = 0; k < count; ++k) ++starts[slice_of(k) + 1];
-      std::partial_sum(starts.begin(), starts.end(), starts.begin());
-      fill.assign(starts.begin(), starts.end() - 1);
-      for (int k = 0; k < count; ++k) bucketed[fill[slice_of(k)]++] = k;
-      for (int s = 0; s < slices; ++s) {
-        const int k = starts[s + 1] - starts[s];
-        if (k > 0) process(bucketed.data() + starts[s], k);
-      }
-    } else {
-      // Sparse clouds (few points over a long range): group by slice key instead of one bucket
-      // per slice, so memory does not grow with the range.
-      keys.resize(valid.size());
-      for (int k = 0; k < count; ++k) {
-        keys[k] = std::floor((plane_points[valid[k]][axis] - d_min) / alpha + 0.5);
-      }
-      std::iota(bucketed.begin(), bucketed.end(), 0);
-      std::stable_sort(bucketed.begin(), bucketed.end(), [&](int p, int q) { return keys[p] < keys[q]; });
-      for (int begin = 0; begin < count;) {
-        int end = begin + 1;
-        while (end < count && keys[bucketed[end]] == keys[bucketed[begin]]) ++end;
-        process(bucketed.data() + begin, end - begin);
-        begin = end;
-      }
-    }
+  if (max_abs < 1e30) {
+    slice_and_mark<float>(plane_points, valid, mean, eig.eigenvectors(), params.slicing, is_boundary);
+  } else {  // centred coordinates could overflow a float
+    slice_and_mark<double>(plane_points, valid, mean, eig.eigenvectors(), params.slicing, is_boundary);
   }
 
   Points boundary;
@@ -366,7 +383,7 @@ AreaCheckResult check_area(const Points& boundary, const Eigen::Vector3d& centro
     result.reason = "centroid is not finite";
     return result;
   }
-  const double normal_norm = normal.norm();
+  const double normal_norm = normal.stableNorm();  // no overflow for huge components
   if (!normal.allFinite() || !(normal_norm > 1e-12)) {
     result.reason = "plane normal is zero or not finite";
     return result;
@@ -380,8 +397,8 @@ AreaCheckResult check_area(const Points& boundary, const Eigen::Vector3d& centro
   }
   const std::size_t needed = static_cast<std::size_t>(std::max({params.n, params.m, 3}));
   if (pts.size() < needed) {
-    result.reason = "boundary has " + std::to_string(pts.size()) + " finite points, fewer than max(n, m, 3) = " +
-                    std::to_string(needed);
+    result.reason = "boundary has " + std::to_string(pts.size()) +
+                    " finite points, fewer than max(n, m, 3) = " + std::to_string(needed);
     return result;
   }
 
@@ -400,8 +417,8 @@ AreaCheckResult check_area(const Points& boundary, const Eigen::Vector3d& centro
   std::vector<double> neighbour_d2(pts.size());
   std::vector<int> idx(pts.size());
   int skipped = 0;
-  for (int c = 0; c < params.n; ++c) {  // line 3
-    const int anchor_index = order[c];
+  for (int candidate = 0; candidate < params.n; ++candidate) {  // line 3
+    const int anchor_index = order[candidate];
     // The rectangle lies in the fitted plane: N_i projected onto the plane through the centroid.
     const Eigen::Vector3d anchor = pts[anchor_index] - (pts[anchor_index] - centroid).dot(e_z) * e_z;
     // Line 5: e_x = N_i - C, taken in the plane (projected) so that the frame is orthogonal.
@@ -422,14 +439,14 @@ AreaCheckResult check_area(const Points& boundary, const Eigen::Vector3d& centro
     // off the plane beyond the boundary point. Read: width w centred on N_i, length l towards C.
     const Eigen::Vector3d half_w = 0.5 * w * e_y;
     const Eigen::Vector3d k_l = -l * e_x;
-    rect.points[0] = anchor + half_w;  // R1
-    rect.points[1] = anchor - half_w;  // R2
+    rect.points[0] = anchor + half_w;       // R1
+    rect.points[1] = anchor - half_w;       // R2
     rect.points[2] = rect.points[1] + k_l;  // R2 + k_l: corners kept in cyclic order
     rect.points[3] = rect.points[0] + k_l;  // R1 + k_l
     // Line 12: midpoints of consecutive corners (cyclic, R4 -> R1 closes the loop).
     for (int k = 0; k < 4; ++k) rect.points[4 + k] = 0.5 * (rect.points[k] + rect.points[(k + 1) % 4]);
 
-    rect.accepted = true;  // line 14
+    rect.accepted = true;          // line 14
     for (int k = 0; k < 8; ++k) {  // line 15
       const Eigen::Vector3d& r = rect.points[k];
       // Line 16: Q_i, the m boundary points closest to r_i.

@@ -11,9 +11,18 @@ void PreprocessParams::validate() const {
   core::require_ordered("preprocess.pass_min", pass_min, "preprocess.pass_max", pass_max);
   core::require_finite("preprocess.voxel_leaf", voxel_leaf);
   core::require_positive("preprocess.max_abs_coordinate", max_abs_coordinate);
+  core::require_in_range("preprocess.pixel_stride", pixel_stride, 1, 16);
+  // Voxel keys pack 21 bits per axis.
+  if (voxel_leaf > 0) core::require_in_range("preprocess.max_abs_coordinate / voxel_leaf", max_abs_coordinate / voxel_leaf, 0, 1 << 20);
 }
 
 namespace {
+// floor() without SSE4.1 is a library call; this is the same for |v| < 2^31.
+inline std::int32_t floor_to_int(float v) {
+  const auto i = static_cast<std::int32_t>(v);
+  return i - (v < static_cast<float>(i));
+}
+
 std::uint64_t mix(std::uint64_t x) {
   x ^= x >> 33;
   x *= 0xff51afd7ed558ccdull;
@@ -35,72 +44,89 @@ std::size_t VoxelGrid::filter(const core::Cloud& cloud, const PreprocessParams& 
     }
     return out.size();
   }
-  // Open-addressing hash of voxel keys; generations avoid clearing the table between frames.
-  const std::size_t want = std::max<std::size_t>(1024, cloud.points.size() / 2);
-  if (slots_.size() < want) {
-    std::size_t n = 1;
-    while (n < want) n <<= 1;
-    slots_.assign(n, Slot{});
-    generation_ = 0;
-  }
+  // Open-addressing hash of voxel keys; generations avoid clearing the table between frames. Sized
+  // for the voxels of the previous frames; grows (and rehashes) when more than half full.
+  if (slots_.empty()) slots_.assign(1u << 16, Slot{});
   if (++generation_ == 0) {  // wrapped: reset the stamps
     for (auto& s : slots_) s.generation = 0;
     generation_ = 1;
   }
-  used_.clear();
+  voxels_.clear();
+  keys_.clear();
   std::size_t mask = slots_.size() - 1;
-  const double inv = 1.0 / p.voxel_leaf;
-  constexpr std::int64_t kOffset = 1 << 20;  // 21 bits per axis: +-1e6 voxels
-  for (const auto& q : cloud.points) {
+  const double leaf = p.voxel_leaf;
+  const float leaf_f = static_cast<float>(leaf);
+  const float inv = static_cast<float>(1.0 / leaf);
+  constexpr std::int64_t kOffset = 1 << 20;  // 21 bits per axis: +-1e6 voxels (max_abs_coordinate bounds it)
+  // The voxels of the last few points: depth noise makes neighbouring pixels alternate between a
+  // few voxels, and this catches most of them without touching the table.
+  constexpr int kRecent = 4;
+  std::uint64_t recent_key[kRecent] = {~0ull, ~0ull, ~0ull, ~0ull};
+  std::uint32_t recent_voxel[kRecent] = {0, 0, 0, 0};
+  int next_recent = 0;
+  const bool strided = cloud.organised() && p.pixel_stride > 1 &&
+                       cloud.points.size() == static_cast<std::size_t>(cloud.width) * cloud.height;
+  const int step = strided ? p.pixel_stride : 1;
+  const int rows = strided ? cloud.height : 1;
+  const int cols = strided ? cloud.width : static_cast<int>(cloud.points.size());
+  for (int row = 0; row < rows; row += step)
+  for (int col = 0; col < cols; col += step) {
+    const Eigen::Vector3f& q = cloud.points[static_cast<std::size_t>(row) * cols + col];
     // The pass-through test first: NaN compares false, so invalid pixels leave here.
     if (!(q[axis] >= lo && q[axis] <= hi)) continue;
-    if (!q.allFinite() || q.cwiseAbs().maxCoeff() > bound) continue;
+    if (!(std::abs(q.x()) <= bound && std::abs(q.y()) <= bound && std::abs(q.z()) <= bound)) continue;  // also NaN, Inf
     ++passed;
-    const auto ix = static_cast<std::int64_t>(std::floor(q.x() * inv)) + kOffset;
-    const auto iy = static_cast<std::int64_t>(std::floor(q.y() * inv)) + kOffset;
-    const auto iz = static_cast<std::int64_t>(std::floor(q.z() * inv)) + kOffset;
-    const std::uint64_t key = (static_cast<std::uint64_t>(ix) << 42) | (static_cast<std::uint64_t>(iy) << 21) |
-                              static_cast<std::uint64_t>(iz);
-    std::size_t h = mix(key) & mask;
-    while (true) {
-      Slot& s = slots_[h];
-      if (s.generation != generation_) {
-        s.generation = generation_;
-        s.key = key;
-        s.count = 1;
-        s.sum[0] = q.x(), s.sum[1] = q.y(), s.sum[2] = q.z();
-        used_.push_back(static_cast<std::uint32_t>(h));
-        break;
+    const std::int32_t ix = floor_to_int(q.x() * inv), iy = floor_to_int(q.y() * inv), iz = floor_to_int(q.z() * inv);
+    const std::uint64_t key = (static_cast<std::uint64_t>(ix + kOffset) << 42) |
+                              (static_cast<std::uint64_t>(iy + kOffset) << 21) | static_cast<std::uint64_t>(iz + kOffset);
+    const float rx = q.x() - static_cast<float>(ix) * leaf_f, ry = q.y() - static_cast<float>(iy) * leaf_f,
+                rz = q.z() - static_cast<float>(iz) * leaf_f;
+    std::uint32_t last = 0;
+    int r = 0;
+    while (r < kRecent && recent_key[r] != key) ++r;
+    if (r < kRecent) {
+      last = recent_voxel[r];
+    } else {
+      std::size_t h = mix(key) & mask;
+      while (slots_[h].generation == generation_ && slots_[h].key != key) h = (h + 1) & mask;
+      Slot& slot = slots_[h];
+      if (slot.generation != generation_) {
+        slot.generation = generation_;
+        slot.key = key;
+        slot.voxel = static_cast<std::uint32_t>(voxels_.size());
+        voxels_.emplace_back();
+        keys_.push_back(key);
+        if (voxels_.size() * 2 > slots_.size()) {  // keep the load factor below 1/2: grow and rehash
+          slots_.assign(slots_.size() * 2, Slot{});
+          mask = slots_.size() - 1;
+          for (std::uint32_t v = 0; v < keys_.size(); ++v) {
+            std::size_t g = mix(keys_[v]) & mask;
+            while (slots_[g].generation == generation_) g = (g + 1) & mask;
+            slots_[g] = Slot{keys_[v], generation_, v};
+          }
+        }
+        last = static_cast<std::uint32_t>(voxels_.size() - 1);
+      } else {
+        last = slot.voxel;
       }
-      if (s.key == key) {
-        ++s.count;
-        s.sum[0] += q.x(), s.sum[1] += q.y(), s.sum[2] += q.z();
-        break;
-      }
-      h = (h + 1) & mask;
+      recent_key[next_recent] = key;
+      recent_voxel[next_recent] = last;
+      next_recent = (next_recent + 1) & (kRecent - 1);
     }
-    if (used_.size() * 2 > slots_.size()) {  // keep the load factor below 1/2: grow and rehash
-      std::vector<Slot> old;
-      old.swap(slots_);
-      slots_.assign(old.size() * 2, Slot{});
-      const std::size_t m2 = slots_.size() - 1;
-      std::vector<std::uint32_t> order;
-      order.reserve(used_.size());
-      for (const auto idx : used_) {
-        std::size_t g = mix(old[idx].key) & m2;
-        while (slots_[g].generation == generation_) g = (g + 1) & m2;
-        slots_[g] = old[idx];
-        order.push_back(static_cast<std::uint32_t>(g));
-      }
-      used_.swap(order);
-      mask = m2;
-    }
+    Voxel& v = voxels_[last];
+    ++v.count;
+    v.sum[0] += rx, v.sum[1] += ry, v.sum[2] += rz;
   }
-  out.reserve(used_.size());
-  for (const auto idx : used_) {
-    const Slot& s = slots_[idx];
-    const double k = 1.0 / s.count;
-    out.emplace_back(static_cast<float>(s.sum[0] * k), static_cast<float>(s.sum[1] * k), static_cast<float>(s.sum[2] * k));
+  out.reserve(voxels_.size());
+  for (std::size_t i = 0; i < voxels_.size(); ++i) {
+    const Voxel& v = voxels_[i];
+    const std::uint64_t key = keys_[i];
+    const std::int64_t ix = static_cast<std::int64_t>(key >> 42) - kOffset;
+    const std::int64_t iy = static_cast<std::int64_t>((key >> 21) & 0x1FFFFF) - kOffset;
+    const std::int64_t iz = static_cast<std::int64_t>(key & 0x1FFFFF) - kOffset;
+    const float k = 1.0f / static_cast<float>(v.count);
+    out.emplace_back(static_cast<float>(ix * leaf + v.sum[0] * k), static_cast<float>(iy * leaf + v.sum[1] * k),
+                     static_cast<float>(iz * leaf + v.sum[2] * k));
   }
   return passed;
 }

@@ -68,6 +68,7 @@ SwitchingParams SwitchingParams::from_yaml(const core::YamlMap& map) {
     m.read("pass_max", p.preprocess.pass_max);
     m.read("voxel_leaf", p.preprocess.voxel_leaf);
     m.read("max_abs_coordinate", p.preprocess.max_abs_coordinate);
+    m.read("pixel_stride", p.preprocess.pixel_stride);
     m.finish();
   }
   if (map.has("planes")) {

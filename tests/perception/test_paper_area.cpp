@@ -61,7 +61,8 @@ double segment_distance(const Vector2d& p, const Vector2d& a, const Vector2d& b)
 
 double outline_distance(const Vector2d& p, const Polygon& poly) {
   double d = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < poly.size(); ++k) d = std::min(d, segment_distance(p, poly[k], poly[(k + 1) % poly.size()]));
+  for (std::size_t k = 0; k < poly.size(); ++k)
+    d = std::min(d, segment_distance(p, poly[k], poly[(k + 1) % poly.size()]));
   return d;
 }
 
@@ -156,9 +157,11 @@ double max_distance_to_outlines(const Points& boundary, const Isometry3d& T, con
 // within alpha / max_axis |d_axis| + slack, where d is the edge's direction in the cloud frame. Why:
 // slicing along the axis most aligned with the edge cuts it into intervals of that length, each slice
 // crossing the edge puts one of its two farthest points on it, so a sample is within one interval of
-// a boundary point; `slack` covers the grid and jitter. Returns the worst distance / bound ratio.
-double coverage_ratio(const Points& boundary, const Isometry3d& T, const std::vector<std::pair<Vector2d, Vector2d>>& edges,
-                      double alpha, double slack) {
+// a boundary point; `slack` covers the grid and jitter. Returns the worst distance / bound ratio, and
+// the worst distance in *worst_gap when given.
+double coverage_ratio(const Points& boundary, const Isometry3d& T,
+                      const std::vector<std::pair<Vector2d, Vector2d>>& edges, double alpha, double slack,
+                      double* worst_gap = nullptr) {
   std::vector<Vector2d> found;
   for (const Vector3f& p : boundary) found.push_back(to_plate(T, p));
   double worst = 0.0;
@@ -171,6 +174,7 @@ double coverage_ratio(const Points& boundary, const Isometry3d& T, const std::ve
       double nearest = std::numeric_limits<double>::infinity();
       for (const Vector2d& f : found) nearest = std::min(nearest, (f - q).norm());
       worst = std::max(worst, nearest / bound);
+      if (worst_gap != nullptr) *worst_gap = std::max(*worst_gap, nearest);
     }
   }
   return worst;
@@ -249,9 +253,11 @@ TEST(PaperBoundary, RectangleInTiltedPlaneLiesOnAndCoversOutline) {
   ASSERT_GE(boundary.size(), 50u);
   // Each slice's farthest points are grid points on the edge rows, so within one cell of the outline.
   EXPECT_LE(max_distance_to_outlines(boundary, T, {plate.outer}), cell);
-  const double ratio = coverage_ratio(boundary, T, edges_of(plate.outer), 0.02, 1.5 * cell);
-  std::printf("coverage: worst gap / bound = %.3f\n", ratio);
+  double gap = 0.0;
+  const double ratio = coverage_ratio(boundary, T, edges_of(plate.outer), 0.02, 1.5 * cell, &gap);
+  std::printf("coverage: worst distance from the outline to a boundary point %.4f m (%.2f of its bound)\n", gap, ratio);
   EXPECT_LE(ratio, 1.0);
+  EXPECT_LE(gap, 0.025);  // for this pose every bound is below 2.5 cm
   // The four corners are extremes of some slice.
   for (const Vector2d& corner : plate.outer) {
     double nearest = 1e9;
@@ -291,10 +297,14 @@ TEST(PaperBoundary, OutputIsDeduplicatedSubsetOfInput) {
 // Exactness: the result equals brute force over every slice (3D distances) on random planar points
 // (no ties), including the first half slice at d_min and the last one at d_max.
 TEST(PaperBoundary, EqualsBruteForceOnRandomPlanarPoints) {
-  for (const unsigned seed : {11u, 12u, 13u, 14u, 15u}) {
+  for (const unsigned seed : {11u, 12u, 13u, 14u, 15u, 16u, 17u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     std::mt19937 rng(seed);
-    const Isometry3d T = random_pose(rng);
+    Isometry3d T = random_pose(rng);
+    // Seeds 16, 17: a plane facing the z axis (one wide z slice: the convex-hull path) and one
+    // standing along it.
+    if (seed == 16) T.linear() = Eigen::AngleAxisd(0.4, Vector3d::UnitZ()).toRotationMatrix();
+    if (seed == 17) T.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Vector3d::UnitX()).toRotationMatrix();
     const Points pts = random_plate_points(rng, 1500, 0.6, 0.4, T);
     for (const double alpha : {0.02, 0.05, 0.013}) {
       SCOPED_TRACE("alpha " + std::to_string(alpha));
@@ -340,7 +350,8 @@ TEST(PaperBoundary, LShapeTiltedPointsOnOutline) {
   // Edges on the L's convex hull are covered; the two inner edges need not be, since a slice crossing
   // the notch keeps only its two extreme points.
   const Polygon& o = ell.outer;
-  EXPECT_LE(coverage_ratio(boundary, T, {{o[0], o[1]}, {o[1], o[2]}, {o[4], o[5]}, {o[5], o[0]}}, 0.02, 1.5 * cell), 1.0);
+  EXPECT_LE(coverage_ratio(boundary, T, {{o[0], o[1]}, {o[1], o[2]}, {o[4], o[5]}, {o[5], o[0]}}, 0.02, 1.5 * cell),
+            1.0);
 }
 
 TEST(PaperBoundary, LShapeAlignedWithSlicingCoversInnerEdgesToo) {
@@ -375,7 +386,8 @@ TEST(PaperBoundary, LargeHoleEdgesAreNotFound) {
   const Points boundary = estimate_boundary(make_cloud(plate, cell, T), BoundaryParams{});
   EXPECT_LE(max_distance_to_outlines(boundary, T, {plate.outer}), cell);
   double nearest_to_hole = 1e9;
-  for (const Vector3f& p : boundary) nearest_to_hole = std::min(nearest_to_hole, outline_distance(to_plate(T, p), hole));
+  for (const Vector3f& p : boundary)
+    nearest_to_hole = std::min(nearest_to_hole, outline_distance(to_plate(T, p), hole));
   std::printf("large hole: nearest boundary point to the hole outline %.3f m\n", nearest_to_hole);
   EXPECT_GT(nearest_to_hole, 0.05);
   EXPECT_LE(coverage_ratio(boundary, T, edges_of(plate.outer), 0.02, 1.5 * cell), 1.0);
@@ -444,14 +456,19 @@ TEST(PaperBoundary, BadInput) {
   }
   EXPECT_EQ(estimate_boundary(dirty, params), estimate_boundary(clean, params));
   // Degenerate but finite: identical points, collinear points, huge coordinates.
-  EXPECT_EQ(estimate_boundary(Points(5, Vector3f(1, 2, 3)), params), Points{Vector3f(1, 2, 3)});
+  EXPECT_EQ(estimate_boundary(Points(5, Vector3f(1, 2, 3)), params),
+            Points{Vector3f(1, 2, 3)});  // distance 0: one point
   Points line;
   for (int k = 0; k < 50; ++k) line.push_back({0.01f * k, 0.02f * k, 0.5f});
   const Points ends = estimate_boundary(line, params);
   EXPECT_NE(std::find(ends.begin(), ends.end(), line.front()), ends.end());
   EXPECT_NE(std::find(ends.begin(), ends.end(), line.back()), ends.end());
-  const Points huge{{-1e30f, 0, 0}, {1e30f, 1, 0}, {0, 1e30f, 2}, {3, 4, 5}};
-  EXPECT_FALSE(estimate_boundary(huge, params).empty());
+  const float big = std::numeric_limits<float>::max();
+  for (const float h : {1e30f, big}) {
+    const Points huge{{-h, 0, 0}, {h, 1, 0}, {0, h, 2}, {3, 4, 5}, {-h, -h, h}};
+    EXPECT_FALSE(estimate_boundary(huge, params).empty());
+    EXPECT_FALSE(estimate_boundary(huge, BoundaryParams{std::numeric_limits<double>::denorm_min()}).empty());
+  }
   // Invalid parameters throw, naming the field and the value.
   for (const double bad : {0.0, -0.02, std::nan(""), std::numeric_limits<double>::infinity()}) {
     try {
@@ -518,6 +535,7 @@ TEST(PaperArea, LargePlateIsAvailable) {
   ASSERT_TRUE(result.area_available) << result.reason;
   ASSERT_GE(result.selected, 0);
   ASSERT_EQ(result.selected + 1, static_cast<int>(result.rectangles.size()));  // stops at the first accepted
+  EXPECT_EQ(result.selected, 0);  // the nearest boundary point (mid long edge) already fits
   const AreaRectangle& r = result.rectangles[result.selected];
   EXPECT_TRUE(r.accepted);
   for (const bool in : r.inside) EXPECT_TRUE(in);
@@ -647,6 +665,10 @@ TEST(PaperArea, BadInput) {
   ASSERT_TRUE(flipped.area_available);
   expect_pose_frame(flipped, -s.normal);
 
+  const AreaCheckResult huge_normal = check_area(s.boundary, s.centroid, 1e200 * s.normal, params);
+  ASSERT_TRUE(huge_normal.area_available);
+  EXPECT_TRUE(huge_normal.pose.isApprox(good.pose, 1e-12));
+
   // Zero or non-finite normal, non-finite centroid: not available, with a reason (no throw).
   for (const Vector3d& bad : {Vector3d(0, 0, 0), Vector3d(std::nan(""), 0, 1), Vector3d(0, 0, HUGE_VAL)}) {
     const AreaCheckResult r = check_area(s.boundary, s.centroid, bad, params);
@@ -691,12 +713,16 @@ TEST(PaperArea, BadInput) {
 
 // ---- Speed ----
 
-TEST(PaperAreaSpeed, BothAlgorithmsOnEightThousandPoints) {
+// Tilted plate, and a plate facing the camera (one wide slice along z: the convex-hull path).
+class PaperAreaSpeed : public testing::TestWithParam<bool> {};
+
+TEST_P(PaperAreaSpeed, BothAlgorithmsOnEightThousandPoints) {
   const unsigned seed = 51;
   SCOPED_TRACE("seed " + std::to_string(seed));
   std::mt19937 rng(seed);
   const Region plate{rect(-0.25, -0.2, 0.25, 0.2), {}};  // 5 mm grid: 101 x 81 = 8181 points
-  const Isometry3d T = tilted_pose();
+  Isometry3d T = tilted_pose();
+  if (!GetParam()) T.linear().setIdentity();
   const Points cloud = make_cloud(plate, 0.005, T, &rng, 0.0, 0.001);
   ASSERT_EQ(cloud.size(), 8181u);
   Vector3d centroid = Vector3d::Zero();
@@ -724,10 +750,14 @@ TEST(PaperAreaSpeed, BothAlgorithmsOnEightThousandPoints) {
   };
   const double mb = median(t_boundary);
   const double ma = median(t_area);
-  std::printf("8181 points: Algorithm 1 %.3f ms, Algorithm 2 %.3f ms, total %.3f ms (medians of 31)\n", mb, ma, mb + ma);
+  std::printf("8181 points, %s plate: Algorithm 1 %.3f ms, Algorithm 2 %.3f ms, total %.3f ms (medians of 31)\n",
+              GetParam() ? "tilted" : "facing", mb, ma, mb + ma);
   EXPECT_TRUE(available);
   EXPECT_LT(mb + ma, 5.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Plates, PaperAreaSpeed, testing::Values(true, false),
+                         [](const testing::TestParamInfo<bool>& info) { return info.param ? "tilted" : "facing"; });
 
 }  // namespace
 }  // namespace ara::perception

@@ -13,7 +13,7 @@ namespace ara::perception {
 struct FootingParams {
   double length = 0.28;          // m, footprint along the foot's x that steel must support
   double width = 0.24;           // m, across
-  double cell = 0.005;           // m, support grid cell (the voxel leaf)
+  double cell = 0.01;            // m, support grid cell; the clearance is conservative by 1.9 cells
   double hole_close = 0.012;     // m, holes and slits narrower than this are closed (sensor dropout), wider ones are not
   double safety_margin = 0.01;   // m, clearance a placement needs beyond the footprint, after the grid's slack
   double yaw_step_deg = 15.0;    // yaw sampling over [0, 180) deg (the footprint is symmetric)

@@ -32,11 +32,11 @@ struct BoundaryParams {
 Points estimate_boundary(const Points& plane_points, const BoundaryParams& params);
 
 struct AreaCheckParams {
-  int n = 5;              // candidate anchor points: the n boundary points closest to the centroid
-  int m = 3;              // boundary neighbours per rectangle point
-  double t = 0.02;        // relative distance tolerance (1), in [0, 1)
-  double length = 0.28;   // l (m): foot length, along e_x (towards the centroid)
-  double width = 0.24;    // w (m): foot width, along e_y
+  int n = 5;             // candidate anchor points: the n boundary points closest to the centroid
+  int m = 3;             // boundary neighbours per rectangle point
+  double t = 0.02;       // relative distance tolerance (dimensionless), in [0, 1)
+  double length = 0.28;  // l (m): foot length, along e_x (towards the centroid)
+  double width = 0.24;   // w (m): foot width, along e_y
 
   /// Throws std::invalid_argument naming the field and value: n, m >= 1; 0 <= t < 1; l, w > 0.
   void validate() const;
@@ -56,8 +56,9 @@ struct AreaCheckResult {
   /// Footprint centre (centroid of the 4 corners, m), axes (e_x, e_y, e_z) orthonormal and right-handed:
   /// x from the plane centroid towards the anchor, z the (normalised) plane normal as given.
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d paper_position = Eigen::Vector3d::Zero();  // Algorithm 2 line 25 as written: (x_Rc, y_Rc - l/4, z_Rc) (m)
-  std::string reason;                                        // why not available, when not
+  /// Algorithm 2 line 25 as written: (x_Rc, y_Rc - l/4, z_Rc), the shift in the cloud's frame (m).
+  Eigen::Vector3d paper_position = Eigen::Vector3d::Zero();
+  std::string reason;  // why not available, when not
 };
 
 /// Algorithm 2: area check and landing pose from the boundary set, the plane's centroid and normal

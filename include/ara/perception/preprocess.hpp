@@ -21,6 +21,10 @@ struct PreprocessParams {
   double pass_max = 1.0;
   double voxel_leaf = 0.005;  // m, cube side of the voxel grid; <= 0 disables downsampling
   double max_abs_coordinate = 100.0;  // m, points beyond are dropped as corrupt
+  // Organised clouds only: use every pixel_stride-th pixel of every pixel_stride-th row. The sensor's
+  // pixels (1-2 mm apart at 0.5-1 m) are finer than the 5 mm voxels, so stride 2 still hits every
+  // voxel, at a quarter of the work; 1 is PCL's VoxelGrid exactly.
+  int pixel_stride = 2;
 
   /// Throws ParameterError naming the field.
   void validate() const;
@@ -35,15 +39,18 @@ class VoxelGrid {
   std::size_t filter(const core::Cloud& cloud, const PreprocessParams& params, Points& out);
 
  private:
-  struct Slot {
+  struct Slot {  // 16 bytes, so that the table of a frame's voxels stays in cache
     std::uint64_t key = 0;
     std::uint32_t generation = 0;
+    std::uint32_t voxel = 0;  // index into voxels_
+  };
+  struct Voxel {
+    float sum[3] = {0, 0, 0};  // relative to the voxel's corner, so float keeps full precision
     std::uint32_t count = 0;
-    double sum[3] = {0, 0, 0};
-    std::uint32_t output = 0;  // index into the voxel list
   };
   std::vector<Slot> slots_;
-  std::vector<std::uint32_t> used_;  // slots touched this frame, in first-occurrence order
+  std::vector<Voxel> voxels_;  // this frame's, in first-occurrence order
+  std::vector<std::uint64_t> keys_;
   std::uint32_t generation_ = 0;
 };
 
