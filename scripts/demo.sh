@@ -14,5 +14,11 @@ for world in worlds/*.yaml; do
     "$ara" render --world "$world" --view "$view" --config config/camera.yaml \
       --out "$out/${name}_${view}.pcd" --rgb "$out/${name}_${view}.png" --labels "$out/${name}_${view}_labels.png"
   done
+  # The switching decision from the robot's own views (the paper's Fig. 11 and 12 as PNG).
+  for view in $("$ara" world --world "$world" --list-views | grep '^robot_'); do
+    echo "== $name / $view" >&2
+    "$ara" perceive --world "$world" --view "$view" --robot config/robot.yaml --config config/perception.yaml \
+      --camera-config config/camera.yaml --viz "$out/${name}_${view}_decision.png"
+  done
 done
 echo "demo: wrote $(ls "$out" | wc -l) files to $out/"

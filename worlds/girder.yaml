@@ -6,7 +6,7 @@ shapes:
     name: girder                                   # top_flange, web, bottom_flange
     pose: {xyz: [0.0, 0.0, 0.0], rpy: [0, 0, 0]}   # along x in [-0.6, 0.6]
     length: 1.2
-    flange_width: 0.30
+    flange_width: 0.36
     depth: 0.45
     flange_thickness: 0.016
     web_thickness: 0.011
@@ -34,7 +34,8 @@ shapes:
 markers:
   - {id: 7, dictionary: DICT_4X4_50, member: girder/top_flange, xy: [-0.45, 0.0], size: 0.08}
 views:
-  - {name: deck_ahead, eye: [-0.35, 0.0, 0.40], target: [0.05, 0.0, 0.0]}
-  - {name: lower_plate, eye: [0.35, 0.0, 0.40], target: [0.80, 0.0, -0.07]}
-  - {name: web, eye: [0.0, -0.05, 0.40], target: [0.0, 0.40, -0.20]}
+  # robot_*: the robot's camera (config/robot.yaml's mount) with the base on the deck at x = -0.5 and
+  # at x = 0.30 (near the girder's end) facing +x.
+  - {name: robot_deck, eye: [-0.40, 0.0, 0.55], target: [0.3071, 0.0, -0.1571]}
+  - {name: robot_step, eye: [0.40, 0.0, 0.55], target: [1.1071, 0.0, -0.1571]}
   - {name: overview, eye: [-0.9, -1.2, 0.9], target: [0.3, 0.0, -0.15]}

@@ -16,10 +16,10 @@ shapes:
     thickness: 0.012
     corrosion: {seed: 12, coverage: 0.3}
 markers:
-  - {id: 3, dictionary: DICT_4X4_50, member: floor_slab, xy: [-0.05, 0.15], size: 0.08, yaw: 0.0}
+  - {id: 3, dictionary: DICT_4X4_50, member: floor_slab, xy: [0.05, 0.15], size: 0.08, yaw: 0.0}
 views:
-  # The robot's camera: about 0.4 m above the standing surface, looking ahead and down, so that the
-  # surfaces in front lie 0.5-0.72 m away (the pass-through range used on the real robot).
-  - {name: robot_floor, eye: [0.05, 0.0, 0.40], target: [0.50, 0.0, 0.0]}
-  - {name: robot_wall, eye: [0.20, 0.0, 0.35], target: [0.80, 0.0, 0.30]}
+  # robot_*: the robot's camera (config/robot.yaml's mount) with the base (the standing foot's sole)
+  # at x = 0 and x = 0.28 facing +x: camera at base + (0.10, 0, 0.55), pitched 45 deg down.
+  - {name: robot_floor, eye: [0.10, 0.0, 0.55], target: [0.8071, 0.0, -0.1571]}
+  - {name: robot_wall, eye: [0.38, 0.0, 0.55], target: [1.0871, 0.0, -0.1571]}
   - {name: overview, eye: [-0.6, -0.9, 1.1], target: [0.45, 0.0, 0.15]}

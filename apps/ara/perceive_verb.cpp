@@ -7,6 +7,7 @@
 #include "ara/core/pose.hpp"
 #include "ara/perception/switching.hpp"
 #include "ara/world/rgbd_camera.hpp"
+#include "ara/world/scenes.hpp"
 #include "cli.hpp"
 #include "perception_eval.hpp"
 #include "perception_viz.hpp"
@@ -19,6 +20,7 @@ struct PerceiveArgs {
   std::vector<double> camera;
   std::string view;
   std::vector<double> extrinsics;
+  std::string robot;
   std::vector<double> roi_z;
   std::string config;
   std::string camera_config;
@@ -44,7 +46,9 @@ void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   cmd->add_option("--world", a->world, "render this world instead of reading a PCD");
   add_pose_option(*cmd, "--camera", a->camera, "with --world: T_world_camera of the optical frame");
   cmd->add_option("--view", a->view, "with --world: a named view instead of --camera");
-  add_pose_option(*cmd, "--extrinsics", a->extrinsics, "T_base_camera of the optical frame")->required();
+  auto* ex = add_pose_option(*cmd, "--extrinsics", a->extrinsics, "T_base_camera of the optical frame");
+  auto* rb = cmd->add_option("--robot", a->robot, "take T_base_camera from this robot file's camera_mount (config/robot.yaml)");
+  ex->excludes(rb);
   cmd->add_option("--roi-z", a->roi_z, "pass-through limits on camera z (m)")->expected(2)->type_name("MIN MAX");
   cmd->add_option("--config", a->config, "perception parameters (YAML, see config/perception.yaml)");
   cmd->add_option("--camera-config", a->camera_config, "with --world: camera model (config/camera.yaml)");
@@ -60,7 +64,10 @@ void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
         params.preprocess.pass_max = a->roi_z[1];
         params.validate();
       }
-      const Eigen::Isometry3d T_base_camera = core::pose_from_7(a->extrinsics);
+      if (a->extrinsics.empty() && a->robot.empty())
+        throw core::InputError("perceive: give --extrinsics X Y Z QX QY QZ QW or --robot config/robot.yaml");
+      const Eigen::Isometry3d T_base_camera =
+          a->extrinsics.empty() ? world::load_camera_mount(a->robot) : core::pose_from_7(a->extrinsics);
       core::Cloud cloud;
       if (!a->world.empty()) {
         if (!a->cloud.empty()) throw core::InputError("perceive: give a CLOUD or --world, not both");

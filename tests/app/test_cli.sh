@@ -44,5 +44,25 @@ expect world-json 0 '"views":\["robot_floor"' -- "$ara" --json world --world "$s
 expect bench 0 '"median_ms":' -- "$ara" --json bench render --frames 2 --members 3
 expect bench-bad 2 "" -- "$ara" bench render --frames 0
 
+# ara perceive: the JSON contract, from a world and from a PCD, and bad input.
+ex="0.10 0 0.55 -0.6532815 0.6532815 -0.2705981 0.2705981"
+expect perceive-world 0 '"mode":"mobile"' -- "$ara" --json perceive --world "$src/worlds/two_slabs.yaml" --view robot_floor --robot "$src/config/robot.yaml" --viz "$tmp/v.png"
+[ -s "$tmp/v.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL perceive wrote no --viz"; }
+expect perceive-json-keys 0 '"paper":{"area_available"' -- "$ara" --json perceive --world "$src/worlds/two_slabs.yaml" --view robot_wall --extrinsics $ex
+"$ara" render --world "$src/worlds/girder.yaml" --view robot_step --out "$tmp/step.pcd" 2>/dev/null
+expect perceive-pcd 0 '"mode":"inchworm"' -- "$ara" --json perceive "$tmp/step.pcd" --extrinsics $ex --roi-z 0.45 1.0
+expect perceive-roi-bad 2 "pass_min" -- "$ara" perceive "$tmp/step.pcd" --extrinsics $ex --roi-z 1.0 0.5
+expect perceive-no-extrinsics 2 "extrinsics" -- "$ara" perceive "$tmp/step.pcd"
+expect perceive-nan-extrinsics 2 "not finite" -- "$ara" perceive "$tmp/step.pcd" --extrinsics 0 0 nan 0 0 0 1
+printf 'not a pcd\n' > "$tmp/bad.pcd"
+expect perceive-garbage 2 "not a PCD file" -- "$ara" perceive "$tmp/bad.pcd" --extrinsics $ex
+head -c 400 "$tmp/step.pcd" > "$tmp/trunc.pcd"
+expect perceive-truncated 2 "truncated" -- "$ara" perceive "$tmp/trunc.pcd" --extrinsics $ex
+printf '# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA ascii\n' > "$tmp/empty.pcd"
+expect perceive-empty 0 '"mode":"none"' -- "$ara" --json perceive "$tmp/empty.pcd" --extrinsics $ex
+expect perceive-config-bad 2 "missing required key .perception." -- "$ara" perceive "$tmp/step.pcd" --extrinsics $ex --config "$src/config/camera.yaml"
+expect eval 0 '"decision_accuracy"' -- "$ara" --json eval perception --robot "$src/config/robot.yaml"
+expect bench-perception 0 '"ratio"' -- "$ara" --json bench perception --frames 2 --repeats 1 --robot "$src/config/robot.yaml"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
