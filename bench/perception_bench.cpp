@@ -28,6 +28,7 @@ double median(std::vector<double> v) {
 }
 
 struct PclResult {
+  double pass_ms = 0, voxel_ms = 0, sac_ms = 0;
   int planes = 0;
   std::size_t downsampled = 0;
   Eigen::Vector3d first_normal = Eigen::Vector3d::Zero();
@@ -41,12 +42,15 @@ PclResult run_pcl(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& input, const p
   pass.setInputCloud(input);
   pass.setFilterFieldName(p.preprocess.pass_axis == 0 ? "x" : p.preprocess.pass_axis == 1 ? "y" : "z");
   pass.setFilterLimits(static_cast<float>(p.preprocess.pass_min), static_cast<float>(p.preprocess.pass_max));
+  const auto t0 = Clock::now();
   pass.filter(*passed);  // also drops NaN points
+  const auto t1 = Clock::now();
   pcl::VoxelGrid<pcl::PointXYZ> voxel;
   voxel.setInputCloud(passed);
   const float leaf = static_cast<float>(p.preprocess.voxel_leaf);
   voxel.setLeafSize(leaf, leaf, leaf);
   voxel.filter(*down);
+  const auto t2 = Clock::now();
   r.downsampled = down->size();
   pcl::SACSegmentation<pcl::PointXYZ> seg;
   seg.setOptimizeCoefficients(true);
@@ -71,6 +75,7 @@ PclResult run_pcl(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& input, const p
     extract.filter(*next);
     rest.swap(next);
   }
+  r.pass_ms = ms(t0, t1), r.voxel_ms = ms(t1, t2), r.sac_ms = ms(t2, Clock::now());
   return r;
 }
 }  // namespace
@@ -83,7 +88,7 @@ nlohmann::json bench_perception(const PerceptionBenchOptions& o) {
     const world::RgbdCamera camera(scenes[i].world, world::CameraModel{});
     frames.push_back(camera.render(scenes[i].T_world_base * T_base_camera, o.seed + i).cloud);
   }
-  std::vector<double> pcl_ms, ours_ms, total_ms, pre_ms, planes_ms, footing_ms, paper_ms;
+  std::vector<double> pcl_ms, ours_ms, total_ms, pre_ms, planes_ms, footing_ms, paper_ms, pcl_pass, pcl_voxel, pcl_sac;
   int pcl_planes = 0, our_planes = 0;
   std::vector<double> normal_diff_deg;
   perception::SwitchingPerception ours(o.params);
@@ -106,6 +111,7 @@ nlohmann::json bench_perception(const PerceptionBenchOptions& o) {
       const perception::Decision& d = ours.perceive(f, T_base_camera);
       auto t3 = Clock::now();
       pcl_ms.push_back(ms(t0, t1));
+      pcl_pass.push_back(pr.pass_ms), pcl_voxel.push_back(pr.voxel_ms), pcl_sac.push_back(pr.sac_ms);
       ours_ms.push_back(ms(t1, t2));
       total_ms.push_back(ms(t2, t3));
       pre_ms.push_back(d.timing.preprocess_ms);
@@ -127,6 +133,7 @@ nlohmann::json bench_perception(const PerceptionBenchOptions& o) {
           {"pcl_ms", pcl},
           {"ratio", pcl / mine},
           {"ours_total_ms", median(total_ms)},
+          {"pcl_stages_ms", {{"passthrough", median(pcl_pass)}, {"voxelgrid", median(pcl_voxel)}, {"sac_planes", median(pcl_sac)}}},
           {"ours_stages_ms",
            {{"preprocess", median(pre_ms)}, {"planes", median(planes_ms)}, {"footing", median(footing_ms)}, {"paper", median(paper_ms)}}},
           {"frames", frames.size()},

@@ -44,13 +44,12 @@ std::size_t VoxelGrid::filter(const core::Cloud& cloud, const PreprocessParams& 
     }
     return out.size();
   }
-  // Open-addressing hash of voxel keys; generations avoid clearing the table between frames. Sized
-  // for the voxels of the previous frames; grows (and rehashes) when more than half full.
-  if (slots_.empty()) slots_.assign(1u << 16, Slot{});
-  if (++generation_ == 0) {  // wrapped: reset the stamps
-    for (auto& s : slots_) s.generation = 0;
-    generation_ = 1;
-  }
+  // Open-addressing hash of voxel keys, sized for twice the previous frame's voxels and cleared
+  // per frame (a memset of a few hundred KiB); grows when more than half full.
+  std::size_t want = 1u << 14;
+  while (want < 2 * voxels_.size()) want <<= 1;
+  if (slots_.size() < want) slots_.resize(want);
+  std::fill(slots_.begin(), slots_.end(), 0u);
   voxels_.clear();
   keys_.clear();
   std::size_t mask = slots_.size() - 1;
@@ -88,26 +87,23 @@ std::size_t VoxelGrid::filter(const core::Cloud& cloud, const PreprocessParams& 
       last = recent_voxel[r];
     } else {
       std::size_t h = mix(key) & mask;
-      while (slots_[h].generation == generation_ && slots_[h].key != key) h = (h + 1) & mask;
-      Slot& slot = slots_[h];
-      if (slot.generation != generation_) {
-        slot.generation = generation_;
-        slot.key = key;
-        slot.voxel = static_cast<std::uint32_t>(voxels_.size());
+      while (slots_[h] != 0 && keys_[slots_[h] - 1] != key) h = (h + 1) & mask;
+      if (slots_[h] == 0) {
         voxels_.emplace_back();
         keys_.push_back(key);
+        slots_[h] = static_cast<std::uint32_t>(voxels_.size());
+        last = static_cast<std::uint32_t>(voxels_.size() - 1);
         if (voxels_.size() * 2 > slots_.size()) {  // keep the load factor below 1/2: grow and rehash
-          slots_.assign(slots_.size() * 2, Slot{});
+          slots_.assign(slots_.size() * 2, 0u);
           mask = slots_.size() - 1;
           for (std::uint32_t v = 0; v < keys_.size(); ++v) {
             std::size_t g = mix(keys_[v]) & mask;
-            while (slots_[g].generation == generation_) g = (g + 1) & mask;
-            slots_[g] = Slot{keys_[v], generation_, v};
+            while (slots_[g] != 0) g = (g + 1) & mask;
+            slots_[g] = v + 1;
           }
         }
-        last = static_cast<std::uint32_t>(voxels_.size() - 1);
       } else {
-        last = slot.voxel;
+        last = slots_[h] - 1;
       }
       recent_key[next_recent] = key;
       recent_voxel[next_recent] = last;

@@ -39,19 +39,14 @@ class VoxelGrid {
   std::size_t filter(const core::Cloud& cloud, const PreprocessParams& params, Points& out);
 
  private:
-  struct Slot {  // 16 bytes, so that the table of a frame's voxels stays in cache
-    std::uint64_t key = 0;
-    std::uint32_t generation = 0;
-    std::uint32_t voxel = 0;  // index into voxels_
-  };
   struct Voxel {
     float sum[3] = {0, 0, 0};  // relative to the voxel's corner, so float keeps full precision
     std::uint32_t count = 0;
   };
-  std::vector<Slot> slots_;
+  // Open addressing: voxel index + 1, 0 empty. 4 bytes a slot keep the table in L2 cache.
+  std::vector<std::uint32_t> slots_;
   std::vector<Voxel> voxels_;  // this frame's, in first-occurrence order
   std::vector<std::uint64_t> keys_;
-  std::uint32_t generation_ = 0;
 };
 
 }  // namespace ara::perception
