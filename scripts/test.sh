@@ -7,3 +7,4 @@ build_dir="${ARA_BUILD_DIR:-build}"
 (cd "$build_dir" && ctest --output-on-failure -j"$(nproc)")
 echo "benchmark smoke run (not a measurement):"
 "$build_dir/bin/ara" --json bench render --frames 3 --members 10
+"$build_dir/bin/ara" --json bench perception --frames 2 --repeats 1

@@ -6,7 +6,10 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
+
+#include "ara/world/world.hpp"
 
 namespace ara::app {
 
@@ -25,5 +28,10 @@ void add_world_verb(CLI::App& app, Output& out, std::function<void()>& run);
 /// Adds a `--NAME x y z qx qy qz qw` option that fills `values`.
 CLI::Option* add_pose_option(CLI::App& app, const std::string& name, std::vector<double>& values,
                              const std::string& help);
+
+/// The camera pose a verb was given: `--camera` (7 numbers) or `--view` (a name in the world file);
+/// throws InputError naming `verb` when neither is given.
+Eigen::Isometry3d camera_pose(const world::World& world, const std::vector<double>& camera, const std::string& view,
+                              const std::string& verb);
 
 }  // namespace ara::app

@@ -7,6 +7,7 @@
 
 #include "ara/core/error.hpp"
 #include "ara/core/log.hpp"
+#include "ara/core/pose.hpp"
 #include "ara/core/version.hpp"
 #include "cli.hpp"
 
@@ -22,6 +23,13 @@ void Output::emit(const nlohmann::json& result, const std::string& human) const 
 CLI::Option* add_pose_option(CLI::App& app, const std::string& name, std::vector<double>& values,
                              const std::string& help) {
   return app.add_option(name, values, help)->expected(7)->type_name("X Y Z QX QY QZ QW");
+}
+
+Eigen::Isometry3d camera_pose(const world::World& world, const std::vector<double>& camera, const std::string& view,
+                              const std::string& verb) {
+  if (!camera.empty()) return core::pose_from_7(camera);
+  if (!view.empty()) return world.view(view).T_world_camera;
+  throw core::InputError(verb + ": give --camera X Y Z QX QY QZ QW or --view NAME");
 }
 
 }  // namespace ara::app

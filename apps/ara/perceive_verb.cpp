@@ -72,13 +72,7 @@ void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       if (!a->world.empty()) {
         if (!a->cloud.empty()) throw core::InputError("perceive: give a CLOUD or --world, not both");
         world::World w = world::load_world(a->world);
-        Eigen::Isometry3d T_world_camera;
-        if (!a->camera.empty())
-          T_world_camera = core::pose_from_7(a->camera);
-        else if (!a->view.empty())
-          T_world_camera = w.view(a->view).T_world_camera;
-        else
-          throw core::InputError("perceive --world: give --camera X Y Z QX QY QZ QW or --view NAME");
+        const Eigen::Isometry3d T_world_camera = camera_pose(w, a->camera, a->view, "perceive --world");
         const world::CameraModel model =
             a->camera_config.empty() ? world::CameraModel{} : world::CameraModel::load(a->camera_config);
         cloud = world::RgbdCamera(std::move(w), model).render(T_world_camera, a->seed).cloud;

@@ -50,13 +50,7 @@ void add_render_verb(CLI::App& app, Output& out, std::function<void()>& run) {
     run = [args, &out] {
       const auto format = parse_format(args->format);
       world::World w = world::load_world(args->world);
-      Eigen::Isometry3d T_world_camera;
-      if (!args->camera.empty())
-        T_world_camera = core::pose_from_7(args->camera);
-      else if (!args->view.empty())
-        T_world_camera = w.view(args->view).T_world_camera;
-      else
-        throw core::InputError("render: give --camera X Y Z QX QY QZ QW or --view NAME");
+      const Eigen::Isometry3d T_world_camera = camera_pose(w, args->camera, args->view, "render");
       const world::CameraModel model = args->config.empty() ? world::CameraModel{} : world::CameraModel::load(args->config);
       const world::RgbdCamera camera(std::move(w), model);
       const auto t0 = std::chrono::steady_clock::now();

@@ -213,6 +213,18 @@ void YamlMap::finish() const {
   }
 }
 
+CameraIntrinsics read_intrinsics(const YamlMap& map, CameraIntrinsics k) {
+  map.read("width", k.width);
+  map.read("height", k.height);
+  map.read("fx", k.fx);
+  map.read("fy", k.fy);
+  map.read("cx", k.cx);
+  map.read("cy", k.cy);
+  map.finish();
+  k.validate();
+  return k;
+}
+
 Eigen::Isometry3d read_pose(const YamlMap& map) {
   Eigen::Isometry3d pose;
   if (map.has("eye") || map.has("target")) {

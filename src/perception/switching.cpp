@@ -114,16 +114,7 @@ SwitchingParams SwitchingParams::from_yaml(const core::YamlMap& map) {
   map.read("height_tolerance", p.height_tolerance);
   map.read("attitude_tolerance_deg", p.attitude_tolerance_deg);
   map.read("continuation_tolerance", p.continuation_tolerance);
-  if (map.has("camera")) {
-    const core::YamlMap m = map.map("camera");
-    m.read("width", p.camera.width);
-    m.read("height", p.camera.height);
-    m.read("fx", p.camera.fx);
-    m.read("fy", p.camera.fy);
-    m.read("cx", p.camera.cx);
-    m.read("cy", p.camera.cy);
-    m.finish();
-  }
+  if (map.has("camera")) p.camera = core::read_intrinsics(map.map("camera"));
   map.finish();
   p.validate();
   return p;

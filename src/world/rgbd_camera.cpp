@@ -98,16 +98,7 @@ void CameraModel::validate() const {
 
 CameraModel CameraModel::from_yaml(const core::YamlMap& map) {
   CameraModel m;
-  if (map.has("intrinsics")) {
-    const core::YamlMap k = map.map("intrinsics");
-    k.read("width", m.intrinsics.width);
-    k.read("height", m.intrinsics.height);
-    k.read("fx", m.intrinsics.fx);
-    k.read("fy", m.intrinsics.fy);
-    k.read("cx", m.intrinsics.cx);
-    k.read("cy", m.intrinsics.cy);
-    k.finish();
-  }
+  if (map.has("intrinsics")) m.intrinsics = core::read_intrinsics(map.map("intrinsics"));
   if (map.has("noise")) {
     const core::YamlMap n = map.map("noise");
     n.read("enabled", m.noise.enabled);

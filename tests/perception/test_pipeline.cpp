@@ -1,5 +1,7 @@
 // Pre-processing, plane detection, footing and the decision on synthetic clouds whose answer is
 // known by construction.
+#include <malloc.h>
+
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -265,4 +267,15 @@ TEST(Switching, ConfigFileLoadsAndRejectsUnknownKeys) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("unknown key 'lenght'"), std::string::npos) << e.what();
   }
+}
+
+TEST(Switching, NoHeapGrowthOverRepeatedFrames) {
+  // Steady state: after a few frames the buffers are sized; the heap in use must not keep growing.
+  SwitchingPerception perception{SwitchingParams{}};
+  const core::Cloud a = floor_cloud(kMount, 0.0, 5.0), b = floor_cloud(kMount, -0.07, 0.9);
+  for (int i = 0; i < 6; ++i) perception.perceive(i % 2 ? a : b, kMount);
+  const std::size_t before = mallinfo2().uordblks;
+  for (int i = 0; i < 60; ++i) perception.perceive(i % 2 ? a : b, kMount);
+  const std::size_t after = mallinfo2().uordblks;
+  EXPECT_LE(after, before + 4096) << "heap in use grew from " << before << " to " << after << " bytes";
 }

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <yaml-cpp/yaml.h>
 
+#include "ara/core/camera.hpp"
 #include "ara/core/polygon.hpp"
 
 namespace ara::core {
@@ -65,6 +66,9 @@ class YamlMap {
   std::string path_;
   mutable std::set<std::string> asked_;
 };
+
+/// Camera intrinsics {width, height, fx, fy, cx, cy} (all optional over `defaults`); validated.
+CameraIntrinsics read_intrinsics(const YamlMap& map, CameraIntrinsics defaults = {});
 
 /// A pose written either as {xyz: [..], rpy: [..]} (rpy fixed-axis X-Y-Z, rad, optional) or, for a
 /// camera's optical frame, as {eye: [..], target: [..], up: [..]} (up optional, default +z).
