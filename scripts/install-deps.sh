@@ -13,6 +13,8 @@ packages=(
   libpcl-dev             # point clouds, PCD io, baseline filters and RANSAC
   libembree-dev          # ray casting for the simulated RGB-D camera
   libopencv-dev libopencv-contrib-dev   # images, PNG io, ArUco dictionaries
+  liburdfdom-dev         # the robot model (URDF)
+  liborocos-kdl-dev      # baseline inverse kinematics
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

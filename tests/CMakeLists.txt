@@ -5,3 +5,4 @@ target_include_directories(test_world SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_cli.sh $<TARGET_FILE:ara> ${PROJECT_SOURCE_DIR})
 ara_test(perception SOURCES perception/test_paper_area.cpp perception/test_pipeline.cpp perception/test_scenes.cpp
   DEPS ara::bench ara::world)
+ara_test(kinematics SOURCES kinematics/test_kinematics.cpp)

@@ -3,6 +3,7 @@
 
 #include "cli.hpp"
 #include "ara/perception/switching.hpp"
+#include "ik_bench.hpp"
 #include "perception_bench.hpp"
 #include "render_bench.hpp"
 
@@ -42,6 +43,25 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
                               r["pcl_ms"].get<double>(), r["ours_ms"].get<double>(), r["ratio"].get<double>(),
                               r["ours_total_ms"].get<double>(), r["frames"].get<int>(), r["runs_per_frame"].get<int>(),
                               r["cpu"].get<std::string>()));
+    };
+  });
+
+  auto iopts = std::make_shared<bench::IkBenchOptions>();
+  CLI::App* ik = bench->add_subcommand("ik", "TRAC-IK protocol: ours vs KDL NR_JL on FK poses of random joint vectors");
+  ik->add_option("--count", iopts->count, "queries")->capture_default_str()->check(CLI::Range(1, 10000000));
+  ik->add_option("--seed", iopts->seed, "joint-vector seed")->capture_default_str();
+  ik->add_option("--time-limit-ms", iopts->time_limit_ms, "per query")->capture_default_str()->check(CLI::Range(0.01, 1000.0));
+  ik->add_option("--standing", iopts->standing, "a: chain from foot A, b: the reversed chain")->capture_default_str();
+  ik->add_option("--urdf", iopts->urdf, "robot model")->capture_default_str();
+  ik->callback([iopts, &out, &run] {
+    run = [iopts, &out] {
+      const nlohmann::json r = bench::bench_ik(*iopts);
+      std::string human = fmt::format("ik, {} queries, standing foot {}, {} ms limit, tolerance {}:\n", iopts->count, iopts->standing,
+                                      iopts->time_limit_ms, iopts->tolerance);
+      for (const char* m : {"ours", "kdl", "kdl_restarts"})
+        human += fmt::format("  {:13} success {:.4f}  median {:.1f} us  mean {:.1f} us\n", m, r[m]["success_rate"].get<double>(),
+                             r[m]["median_us"].get<double>(), r[m]["mean_us"].get<double>());
+      out.emit(r, human);
     };
   });
 }

@@ -23,6 +23,8 @@ struct Output {
 void add_render_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run);
+void add_ik_verb(CLI::App& app, Output& out, std::function<void()>& run);
+void add_fk_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_world_verb(CLI::App& app, Output& out, std::function<void()>& run);
 
 /// Adds a `--NAME x y z qx qy qz qw` option that fills `values`.

@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
   ara::app::add_world_verb(app, out, run);
   ara::app::add_render_verb(app, out, run);
   ara::app::add_perceive_verb(app, out, run);
+  ara::app::add_fk_verb(app, out, run);
+  ara::app::add_ik_verb(app, out, run);
   ara::app::add_bench_verb(app, out, run);
   try {
     app.parse(argc, argv);

@@ -64,5 +64,17 @@ expect perceive-config-bad 2 "missing required key .perception." -- "$ara" perce
 expect eval 0 '"decision_accuracy"' -- "$ara" --json eval perception --robot "$src/config/robot.yaml"
 expect bench-perception 0 '"ratio"' -- "$ara" --json bench perception --frames 2 --repeats 1 --robot "$src/config/robot.yaml"
 
+# ara fk / ik: a pose from FK is solved back; bad targets are refused.
+pose="-0.15470731589246356 -0.12249845916984514 0.6705426906980586 -0.7778572772561528 -0.2899242910410039 -0.5505785183760715 0.08800714054453694"
+expect fk 0 '"pose":\[-0.1547' -- "$ara" --json fk --q 0.1 0.2 -0.3 0.4 0.5 -0.6 --urdf "$src/models/ara.urdf"
+expect ik-ok 0 '"status":"ok"' -- "$ara" --json ik --target $pose --urdf "$src/models/ara.urdf"
+expect ik-all 0 '"solutions":\[{' -- "$ara" --json ik --target $pose --all --urdf "$src/models/ara.urdf"
+expect ik-unreachable 0 '"status":"unreachable"' -- "$ara" --json ik --target 2 0 0 0 0 0 1 --urdf "$src/models/ara.urdf"
+expect ik-non-unit 2 "not 1" -- "$ara" ik --target 0.3 0 0.2 0 0 0 2 --urdf "$src/models/ara.urdf"
+expect ik-nan 2 "not finite" -- "$ara" ik --target 0.3 nan 0.2 0 0 0 1 --urdf "$src/models/ara.urdf"
+expect ik-standing 2 "must be a or b" -- "$ara" ik --target $pose --standing c --urdf "$src/models/ara.urdf"
+expect ik-bad-urdf 2 "cannot open" -- "$ara" ik --target $pose --urdf "$tmp/none.urdf"
+expect bench-ik 0 '"kdl_restarts"' -- "$ara" --json bench ik --count 20 --urdf "$src/models/ara.urdf"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,0 +1,158 @@
+#include "ara/kinematics/ik.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <fmt/format.h>
+
+#include "ara/core/error.hpp"
+#include "ara/core/validate.hpp"
+
+namespace ara::kinematics {
+
+void IkParams::validate() const {
+  core::require_in_range("ik.tolerance", tolerance, 1e-12, 1e-2);
+  core::require_in_range("ik.accept_tolerance", accept_tolerance, tolerance, 1.0);
+  core::require_in_range("ik.time_limit_ms", time_limit_ms, 0.0, 1e6);
+  core::require_in_range("ik.max_iterations", max_iterations, 1, 1e6);
+  core::require_in_range("ik.max_attempts", max_attempts, 1, 1e9);
+}
+
+const char* to_string(IkStatus s) { return s == IkStatus::ok ? "ok" : "unreachable"; }
+
+namespace {
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+using Clock = std::chrono::steady_clock;
+
+// Position error and rotation-vector error, base frame.
+Vector6 twist_error(const Eigen::Isometry3d& target, const Eigen::Isometry3d& T) {
+  Vector6 e;
+  e.head<3>() = target.translation() - T.translation();
+  const Eigen::AngleAxisd aa(target.linear() * T.linear().transpose());
+  e.tail<3>() = aa.angle() * aa.axis();
+  return e;
+}
+
+struct Rng {
+  std::uint64_t state;
+  double uniform() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * (1.0 / 9007199254740992.0);
+  }
+};
+}  // namespace
+
+IkSolver::IkSolver(SerialChain chain, IkParams params)
+    : chain_(std::move(chain)), params_(params), lower_(chain_.lower()), upper_(chain_.upper()) {
+  params_.validate();
+}
+
+bool IkSolver::descend(const Eigen::Isometry3d& target, JointVector& q, PoseError& error, int& iterations) const {
+  Jacobian J;
+  Eigen::Isometry3d T = chain_.forward(q, J);
+  Vector6 e = twist_error(target, T);
+  double cost = e.squaredNorm();
+  double lambda = 1e-4;
+  for (int it = 0; it < params_.max_iterations; ++it) {
+    ++iterations;
+    if (e.head<3>().norm() < params_.tolerance && e.tail<3>().norm() < params_.tolerance) {
+      error = pose_error(target, T);
+      return true;
+    }
+    const Eigen::Matrix<double, kDof, kDof> JtJ = J.transpose() * J;
+    const JointVector g = J.transpose() * e;
+    bool improved = false;
+    for (int tries = 0; tries < 8 && !improved; ++tries) {
+      Eigen::Matrix<double, kDof, kDof> A = JtJ;
+      A.diagonal().array() += lambda * (1.0 + JtJ.diagonal().array());
+      const JointVector dq = A.ldlt().solve(g);
+      const JointVector q_new = (q + dq).cwiseMax(lower_).cwiseMin(upper_);  // projection onto the limits
+      Jacobian J_new;
+      const Eigen::Isometry3d T_new = chain_.forward(q_new, J_new);
+      const Vector6 e_new = twist_error(target, T_new);
+      const double cost_new = e_new.squaredNorm();
+      if (cost_new < cost) {
+        q = q_new, J = J_new, T = T_new, e = e_new;
+        if (cost - cost_new < 1e-14 * cost && cost_new > params_.tolerance * params_.tolerance) {
+          cost = cost_new;
+          error = pose_error(target, T);
+          return false;  // stalled away from the target (a limit or a local minimum)
+        }
+        cost = cost_new;
+        lambda = std::max(lambda / 5.0, 1e-9);
+        improved = true;
+      } else {
+        lambda *= 10.0;
+      }
+    }
+    if (!improved) break;
+  }
+  error = pose_error(target, T);
+  return error.position < params_.tolerance && error.rotation < params_.tolerance;
+}
+
+IkResult IkSolver::solve(const Eigen::Isometry3d& target, const JointVector& seed) const {
+  if (!target.matrix().allFinite()) throw core::InputError("ik: the target pose is not finite");
+  if (!seed.allFinite()) throw core::InputError("ik: the seed joint vector is not finite");
+  const auto start = Clock::now();
+  const auto deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(params_.time_limit_ms));
+  Rng rng{params_.seed};
+  IkResult best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  JointVector q = seed.cwiseMax(lower_).cwiseMin(upper_);
+  for (int attempt = 0; attempt < params_.max_attempts; ++attempt) {
+    if (attempt > 0) {
+      if (Clock::now() > deadline) break;
+      for (int i = 0; i < kDof; ++i) q[i] = lower_[i] + rng.uniform() * (upper_[i] - lower_[i]);
+    }
+    PoseError err;
+    const bool ok = descend(target, q, err, best.iterations);
+    best.attempts = attempt + 1;
+    const double cost = err.position + err.rotation;
+    if (cost < best_cost) {
+      best_cost = cost;
+      best.q = q;
+      best.error = err;
+    }
+    if (ok && err.position < params_.accept_tolerance && err.rotation < params_.accept_tolerance && chain_.within_limits(q)) {
+      best.status = IkStatus::ok;
+      best.q = q;
+      best.error = err;
+      break;
+    }
+  }
+  best.reached = chain_.forward(best.q);
+  if (best.status != IkStatus::ok)
+    best.reason = fmt::format("no solution within limits after {} attempts in {:.1f} ms: closest {:.2e} m, {:.2e} rad", best.attempts,
+                              std::chrono::duration<double, std::milli>(Clock::now() - start).count(), best.error.position,
+                              best.error.rotation);
+  return best;
+}
+
+std::vector<JointVector> IkSolver::solve_all(const Eigen::Isometry3d& target, const JointVector& seed, double time_limit_ms) const {
+  if (!target.matrix().allFinite()) throw core::InputError("ik: the target pose is not finite");
+  if (!seed.allFinite()) throw core::InputError("ik: the seed joint vector is not finite");
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(time_limit_ms));
+  Rng rng{params_.seed};
+  std::vector<JointVector> found;
+  JointVector q = seed.cwiseMax(lower_).cwiseMin(upper_);
+  for (int attempt = 0; attempt < params_.max_attempts && (attempt == 0 || Clock::now() < deadline); ++attempt) {
+    if (attempt > 0)
+      for (int i = 0; i < kDof; ++i) q[i] = lower_[i] + rng.uniform() * (upper_[i] - lower_[i]);
+    PoseError err;
+    int iterations = 0;
+    if (!descend(target, q, err, iterations) || err.position >= params_.accept_tolerance ||
+        err.rotation >= params_.accept_tolerance || !chain_.within_limits(q))
+      continue;
+    const bool known = std::any_of(found.begin(), found.end(), [&](const JointVector& f) { return (f - q).norm() < 1e-3; });
+    if (!known) found.push_back(q);
+  }
+  std::sort(found.begin(), found.end(), [&](const JointVector& a, const JointVector& b) { return (a - seed).norm() < (b - seed).norm(); });
+  return found;
+}
+
+}  // namespace ara::kinematics
