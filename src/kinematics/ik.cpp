@@ -69,7 +69,26 @@ bool IkSolver::descend(const Eigen::Isometry3d& target, JointVector& q, PoseErro
     for (int tries = 0; tries < 8 && !improved; ++tries) {
       Eigen::Matrix<double, kDof, kDof> A = JtJ;
       A.diagonal().array() += lambda * (1.0 + JtJ.diagonal().array());
-      const JointVector dq = A.ldlt().solve(g);
+      JointVector dq = A.ldlt().solve(g);
+      // Active set: a joint at a limit that the step pushes further out is frozen and the step
+      // solved again for the others, instead of letting the projection eat the whole step.
+      for (int pass = 0; pass < kDof; ++pass) {
+        bool frozen = false;
+        for (int k = 0; k < kDof; ++k) {
+          const bool out_low = q[k] <= lower_[k] + 1e-12 && dq[k] < 0, out_high = q[k] >= upper_[k] - 1e-12 && dq[k] > 0;
+          if ((out_low || out_high) && A(k, k) < 1e29) {
+            A.row(k).setZero();
+            A.col(k).setZero();
+            A(k, k) = 1e30;  // dq[k] = 0
+            frozen = true;
+          }
+        }
+        if (!frozen) break;
+        JointVector rhs = g;
+        for (int k = 0; k < kDof; ++k)
+          if (A(k, k) >= 1e29) rhs[k] = 0;
+        dq = A.ldlt().solve(rhs);
+      }
       const JointVector q_new = (q + dq).cwiseMax(lower_).cwiseMin(upper_);  // projection onto the limits
       Jacobian J_new;
       const Eigen::Isometry3d T_new = chain_.forward(q_new, J_new);
@@ -118,7 +137,8 @@ IkResult IkSolver::solve(const Eigen::Isometry3d& target, const JointVector& see
       best.q = q;
       best.error = err;
     }
-    if (ok && err.position < params_.accept_tolerance && err.rotation < params_.accept_tolerance && chain_.within_limits(q)) {
+    (void)ok;  // an attempt that stalled just inside the acceptance tolerance still counts
+    if (err.position < params_.accept_tolerance && err.rotation < params_.accept_tolerance && chain_.within_limits(q)) {
       best.status = IkStatus::ok;
       best.q = q;
       best.error = err;
@@ -145,7 +165,8 @@ std::vector<JointVector> IkSolver::solve_all(const Eigen::Isometry3d& target, co
       for (int i = 0; i < kDof; ++i) q[i] = lower_[i] + rng.uniform() * (upper_[i] - lower_[i]);
     PoseError err;
     int iterations = 0;
-    if (!descend(target, q, err, iterations) || err.position >= params_.accept_tolerance ||
+    descend(target, q, err, iterations);
+    if (err.position >= params_.accept_tolerance ||
         err.rotation >= params_.accept_tolerance || !chain_.within_limits(q))
       continue;
     const bool known = std::any_of(found.begin(), found.end(), [&](const JointVector& f) { return (f - q).norm() < 1e-3; });
