@@ -6,3 +6,4 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_cli.sh $<TAR
 ara_test(perception SOURCES perception/test_paper_area.cpp perception/test_pipeline.cpp perception/test_scenes.cpp
   DEPS ara::bench ara::world)
 ara_test(kinematics SOURCES kinematics/test_kinematics.cpp)
+ara_test(localization SOURCES localization/test_localization.cpp DEPS ara::bench ara::world)

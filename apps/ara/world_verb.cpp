@@ -1,6 +1,10 @@
 // ara world: what a world file holds (members, markers, views), after validation.
-#include <fmt/format.h>
+#include <fstream>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "ara/core/error.hpp"
 #include "ara/core/pose.hpp"
 #include "ara/world/world.hpp"
 #include "cli.hpp"
@@ -10,12 +14,25 @@ namespace ara::app {
 void add_world_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   auto path = std::make_shared<std::string>();
   auto list_views = std::make_shared<bool>(false);
+  auto map_out = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("world", "validate a world file and describe it");
   cmd->add_option("--world", *path, "world file (YAML)")->required();
   cmd->add_flag("--list-views", *list_views, "print only the view names, one per line, on stdout");
-  cmd->callback([path, list_views, &out, &run] {
-    run = [path, list_views, &out] {
+  cmd->add_option("--write-marker-map", *map_out, "write the world's ArUco decals as a marker map (YAML) for ara localize");
+  cmd->callback([path, list_views, map_out, &out, &run] {
+    run = [path, list_views, map_out, &out] {
       const world::World w = world::load_world(*path);
+      if (!map_out->empty()) {
+        std::ofstream f(*map_out);
+        f << "# Marker map of " << *path << ": each pose is the marker frame in the world (OpenCV's: x right, y up, z out of the face).\nmarkers:\n";
+        for (const auto& k : w.markers) {
+          const Eigen::Isometry3d T = world::marker_pose(w, k);
+          const Eigen::Vector3d rpy = core::rpy_from_rotation(T.linear());
+          f << fmt::format("  - {{id: {}, dictionary: {}, size: {}, pose: {{xyz: [{:.9g}, {:.9g}, {:.9g}], rpy: [{:.12g}, {:.12g}, {:.12g}]}}}}\n", k.id,
+                           k.dictionary, k.size, T.translation().x(), T.translation().y(), T.translation().z(), rpy.x(), rpy.y(), rpy.z());
+        }
+        if (!f) throw core::InputError(*map_out + ": cannot write the marker map");
+      }
       if (*list_views) {
         for (const auto& v : w.views) fmt::print("{}\n", v.name);
         return;

@@ -243,6 +243,15 @@ struct RgbdCamera::Impl {
     }
   }
 
+  // True near a decal (within a pixel's worth of its outline, generously: 1 cm).
+  static bool near_decal(const MemberScene& ms, const Eigen::Vector2d& xy) {
+    for (const Decal& d : ms.decals) {
+      const Eigen::Vector2d q = d.face_to_decal * (xy - d.centre);
+      if (std::abs(q.x()) < d.half_decal + 0.01 && std::abs(q.y()) < d.half_decal + 0.01) return true;
+    }
+    return false;
+  }
+
   // Colour and defect flag of a point on a member's top face (face coordinates).
   void top_face_albedo(const MemberScene& ms, const Eigen::Vector2d& xy, Eigen::Vector3d& albedo, bool& defect) const {
     for (const Decal& d : ms.decals) {
@@ -369,7 +378,25 @@ void RgbdCamera::render(const Eigen::Isometry3d& T_world_camera, std::uint64_t s
           const double plane_z = face == Face::top ? 0.0 : -ms.thickness;
           depth = (plane_z - o_m.z()) / d_m.z();
           normal = face == Face::top ? ms.normal_world : -ms.normal_world;
-          if (face == Face::top) im.top_face_albedo(ms, (o_m + depth * d_m).head<2>(), albedo, defect);
+          if (face == Face::top) {
+            const Eigen::Vector2d xy = (o_m + depth * d_m).head<2>();
+            im.top_face_albedo(ms, xy, albedo, defect);
+            if (im.near_decal(ms, xy)) {
+              // Decal edges are sharp: average 4 x 4 samples over the pixel's area, as a sensor
+              // integrates it (nearest sampling would quantise the corners that localization measures).
+              Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+              bool unused = false;
+              for (int a = 0; a < 4; ++a)
+                for (int b = 0; b < 4; ++b) {
+                  const Eigen::Vector3d ds = ms.T_member_world.linear() * (R * Eigen::Vector3d((u - 0.375 + 0.25 * a - K.cx) * inv_fx,
+                                                                                                (v - 0.375 + 0.25 * b - K.cy) / K.fy, 1.0));
+                  Eigen::Vector3d sample;
+                  im.top_face_albedo(ms, (o_m + (-o_m.z() / ds.z()) * ds).head<2>(), sample, unused);
+                  sum += sample;
+                }
+              albedo = sum / 16.0;
+            }
+          }
         }
         out.label[idx] = static_cast<std::uint16_t>((geom + 1) | (defect ? kDefectBit : 0));
 

@@ -29,6 +29,12 @@ const View& World::view(const std::string& name) const {
   throw InputError(fmt::format("no view named '{}' in the world (views: {})", name, known.empty() ? "none" : known));
 }
 
+Eigen::Isometry3d marker_pose(const World& world, const Marker& marker) {
+  const int i = world.member_index(marker.member);
+  if (i < 0) throw InputError(fmt::format("marker {}: no member '{}'", marker.id, marker.member));
+  return world.members[i].pose * core::pose_from_xyz_rpy({marker.xy.x(), marker.xy.y(), 0}, {0, 0, marker.yaw});
+}
+
 Eigen::Vector3d to_member(const Member& member, const Eigen::Vector3d& p_world) {
   return member.pose.inverse() * p_world;
 }

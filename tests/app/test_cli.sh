@@ -76,5 +76,16 @@ expect ik-standing 2 "must be a or b" -- "$ara" ik --target $pose --standing c -
 expect ik-bad-urdf 2 "cannot open" -- "$ara" ik --target $pose --urdf "$tmp/none.urdf"
 expect bench-ik 0 '"kdl_restarts"' -- "$ara" --json bench ik --count 20 --urdf "$src/models/ara.urdf"
 
+# ara localize: a rendered view of the two slabs with its marker map; an image without a marker.
+expect marker-map 0 "2 members" -- "$ara" world --world "$src/worlds/two_slabs.yaml" --write-marker-map "$tmp/map.yaml"
+"$ara" render --world "$src/worlds/two_slabs.yaml" --view robot_floor --out "$tmp/f.pcd" --rgb "$tmp/f.png" 2>/dev/null
+expect localize-ok 0 '"status":"ok"' -- "$ara" --json localize "$tmp/f.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
+expect localize-pose 0 '"base_pose":{"orientation_xyzw":\[' -- "$ara" --json localize "$tmp/f.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
+"$ara" render --world "$src/worlds/two_slabs.yaml" --view robot_wall --out "$tmp/w.pcd" --rgb "$tmp/w.png" 2>/dev/null
+expect localize-none 0 '"status":"no_marker"' -- "$ara" --json localize "$tmp/w.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
+expect localize-bad-intrinsics 2 "fx" -- "$ara" localize "$tmp/f.png" --intrinsics -1 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
+expect localize-no-image 2 "unreadable" -- "$ara" localize "$tmp/none.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
+expect localize-bad-map 2 "missing required key 'pose'" -- "$ara" localize "$tmp/f.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$src/worlds/girder.yaml" --extrinsics $ex
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

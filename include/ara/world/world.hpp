@@ -65,6 +65,10 @@ void validate(const World& world);
 World load_world(const std::string& path);
 World parse_world(const std::string& yaml_text, const std::string& source_name);
 
+/// T_world_marker of a decal in OpenCV's marker frame (origin at the centre, x right, y up, z out of
+/// the face): the member's face frame turned by the decal's yaw.
+Eigen::Isometry3d marker_pose(const World& world, const Marker& marker);
+
 /// T_member_world applied to a world point: face coordinates (x, y) and height above the top face.
 Eigen::Vector3d to_member(const Member& member, const Eigen::Vector3d& p_world);
 /// True when a world point lies on the member's top face (|height| <= tol and inside the region).

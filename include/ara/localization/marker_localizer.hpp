@@ -1,0 +1,73 @@
+#pragma once
+// Robot localization from ArUco markers on the steel (paper section IV): markers detected in the
+// colour image, their poses in the camera, and through the extrinsics the base pose in the world.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "ara/core/camera.hpp"
+#include "ara/core/image.hpp"
+
+namespace ara::localization {
+
+/// A marker of the map: OpenCV's marker frame (origin at the centre, x right, y up, z out of the face).
+struct MapMarker {
+  int id = 0;
+  std::string dictionary = "DICT_4X4_50";
+  double size = 0.08;  // m, side of the black square
+  Eigen::Isometry3d T_world_marker = Eigen::Isometry3d::Identity();
+};
+
+struct MarkerMap {
+  std::vector<MapMarker> markers;
+  const MapMarker* find(const std::string& dictionary, int id) const;
+};
+
+/// Reads {markers: [{id, dictionary, size, pose: {xyz, rpy}}]}; throws InputError naming the file,
+/// key and value (unknown dictionary, duplicate id, size <= 0).
+MarkerMap load_marker_map(const std::string& path);
+MarkerMap parse_marker_map(const std::string& yaml, const std::string& source);
+
+struct LocalizerParams {
+  double border_margin_px = 4.0;     // a marker with a corner closer than this to the border is cut off: not used
+  double min_side_px = 16.0;         // smaller markers are too coarse to trust
+  double max_reprojection_px = 1.5;  // per marker, after PnP
+  double prior_tolerance_deg = 25.0; // the chosen pose's normal must be within this of the expected one
+  double max_base_height = 0.03;     // m: the base lies on the marker's surface; farther off, the pose is wrong
+  void validate() const;
+};
+
+struct MarkerObservation {
+  int id = 0;
+  std::string dictionary;
+  Eigen::Isometry3d T_camera_marker = Eigen::Isometry3d::Identity();
+  double reprojection_px = 0.0;
+  bool used = false;
+  std::string rejected;  // why not used
+};
+
+enum class LocalizationStatus { ok, no_marker };
+const char* to_string(LocalizationStatus status);
+
+struct Localization {
+  LocalizationStatus status = LocalizationStatus::no_marker;
+  Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();  // valid when ok
+  std::vector<MarkerObservation> markers;
+  double reprojection_px = 0.0;  // over all corners used (joint PnP)
+  std::string reason;
+};
+
+/// Localizes the base: T_world_base = T_world_marker * T_marker_camera * T_camera_base.
+///
+/// The planar pose flip: a square seen nearly face-on has two poses that reproject almost equally
+/// well (IPPE returns both). The marker lies on the surface the robot stands on, whose normal is the
+/// base z axis, so the expected marker normal in the camera is R_camera_base * z: we take the
+/// solution whose normal is nearest it and reject the marker when even that one is more than
+/// prior_tolerance_deg away, or when it puts the base farther than max_base_height off the marker's
+/// plane (small, far markers give such poses). Several markers: one PnP over all their corners.
+Localization localize(const core::RgbImage& image, const core::CameraIntrinsics& intrinsics, const MarkerMap& map,
+                      const Eigen::Isometry3d& T_base_camera, const LocalizerParams& params = {});
+
+}  // namespace ara::localization

@@ -1,0 +1,218 @@
+#include "ara/localization/marker_localizer.hpp"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <set>
+
+#include <fmt/format.h>
+#include <opencv2/aruco.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "ara/core/aruco.hpp"
+#include "ara/core/config.hpp"
+#include "ara/core/error.hpp"
+#include "ara/core/validate.hpp"
+
+namespace ara::localization {
+
+const MapMarker* MarkerMap::find(const std::string& dictionary, int id) const {
+  for (const auto& m : markers)
+    if (m.id == id && m.dictionary == dictionary) return &m;
+  return nullptr;
+}
+
+const char* to_string(LocalizationStatus s) { return s == LocalizationStatus::ok ? "ok" : "no_marker"; }
+
+void LocalizerParams::validate() const {
+  core::require_non_negative("localizer.border_margin_px", border_margin_px);
+  core::require_positive("localizer.min_side_px", min_side_px);
+  core::require_positive("localizer.max_reprojection_px", max_reprojection_px);
+  core::require_in_range("localizer.prior_tolerance_deg", prior_tolerance_deg, 0, 90);
+  core::require_positive("localizer.max_base_height", max_base_height);
+}
+
+MarkerMap parse_marker_map(const std::string& yaml, const std::string& source) {
+  const core::YamlMap root = core::YamlMap::parse(yaml, source);
+  MarkerMap map;
+  std::set<std::pair<std::string, int>> seen;
+  for (const core::YamlMap& m : root.maps("markers", true)) {
+    MapMarker k;
+    k.id = m.get<int>("id");
+    k.dictionary = m.get_or<std::string>("dictionary", k.dictionary);
+    k.size = m.get<double>("size");
+    k.T_world_marker = core::read_pose(m.map("pose"));
+    m.finish();
+    if (!core::aruco_dictionary(k.dictionary))
+      throw core::InputError(fmt::format("{}: unknown dictionary '{}'", m.where("dictionary"), k.dictionary));
+    if (!(k.size > 0)) throw core::InputError(fmt::format("{}: size must be > 0, got {}", m.where("size"), k.size));
+    if (!seen.insert({k.dictionary, k.id}).second)
+      throw core::InputError(fmt::format("{}: marker {} of {} appears twice", m.where("id"), k.id, k.dictionary));
+    map.markers.push_back(k);
+  }
+  root.finish();
+  if (map.markers.empty()) throw core::InputError(fmt::format("{}: the map has no markers", source));
+  return map;
+}
+
+MarkerMap load_marker_map(const std::string& path) { return parse_marker_map(core::read_text_file(path), path); }
+
+namespace {
+
+Eigen::Isometry3d from_cv(const cv::Mat& rvec, const cv::Mat& tvec) {
+  cv::Mat R;
+  cv::Rodrigues(rvec, R);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) T.linear()(r, c) = R.at<double>(r, c);
+    T.translation()[r] = tvec.at<double>(r);
+  }
+  return T;
+}
+
+// The marker's corners in its own frame, in OpenCV's order (top-left, top-right, bottom-right,
+// bottom-left; y up).
+std::vector<cv::Point3d> marker_corners(double size) {
+  const double h = size / 2;
+  return {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
+}
+
+double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+}
+
+}  // namespace
+
+Localization localize(const core::RgbImage& image, const core::CameraIntrinsics& K, const MarkerMap& map,
+                      const Eigen::Isometry3d& T_base_camera, const LocalizerParams& params) {
+  params.validate();
+  K.validate();
+  if (!T_base_camera.matrix().allFinite()) throw core::InputError("localize: extrinsics T_base_camera are not finite");
+  if (image.width != K.width || image.height != K.height)
+    throw core::InputError(fmt::format("localize: the image is {}x{} but the intrinsics are for {}x{}", image.width, image.height,
+                                       K.width, K.height));
+  Localization out;
+  cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.data.data()));
+  cv::Mat gray;
+  cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
+  const cv::Matx33d camera(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);
+  const cv::Mat no_distortion = cv::Mat::zeros(1, 5, CV_64F);
+  auto detector = cv::aruco::DetectorParameters::create();
+  detector->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  // The standing surface's normal, seen from the camera: the prior that resolves the planar flip.
+  const Eigen::Vector3d expected_normal = T_base_camera.linear().transpose() * Eigen::Vector3d::UnitZ();
+
+  std::vector<cv::Point3d> world_points;
+  std::vector<cv::Point2d> image_points;
+  int best = -1;  // index into out.markers
+  std::set<std::string> dictionaries;
+  for (const auto& m : map.markers) dictionaries.insert(m.dictionary);
+  std::vector<MapMarker> used_markers;
+  for (const std::string& name : dictionaries) {
+    const auto dict = cv::aruco::getPredefinedDictionary(static_cast<cv::aruco::PREDEFINED_DICTIONARY_NAME>(*core::aruco_dictionary(name)));
+    std::vector<int> ids;
+    std::vector<std::vector<cv::Point2f>> corners;
+    cv::aruco::detectMarkers(gray, dict, corners, ids, detector);
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      MarkerObservation o;
+      o.id = ids[i];
+      o.dictionary = name;
+      const MapMarker* known = map.find(name, ids[i]);
+      if (!known) {
+        o.rejected = "not in the map";
+        out.markers.push_back(o);
+        continue;
+      }
+      // Cut off by the border, or too small to trust.
+      bool near_border = false;
+      double min_side = 1e9;
+      for (int c = 0; c < 4; ++c) {
+        const cv::Point2f& p = corners[i][c];
+        near_border |= p.x < params.border_margin_px || p.y < params.border_margin_px ||
+                       p.x > image.width - 1 - params.border_margin_px || p.y > image.height - 1 - params.border_margin_px;
+        min_side = std::min<double>(min_side, cv::norm(corners[i][c] - corners[i][(c + 1) % 4]));
+      }
+      if (near_border) {
+        o.rejected = "at the image border (possibly cut off)";
+        out.markers.push_back(o);
+        continue;
+      }
+      if (min_side < params.min_side_px) {
+        o.rejected = fmt::format("too small ({:.1f} px side)", min_side);
+        out.markers.push_back(o);
+        continue;
+      }
+      std::vector<cv::Point2d> img(corners[i].begin(), corners[i].end());
+      std::vector<cv::Mat> rvecs, tvecs;
+      std::vector<double> errors;
+      cv::solvePnPGeneric(marker_corners(known->size), img, camera, no_distortion, rvecs, tvecs, false, cv::SOLVEPNP_IPPE_SQUARE,
+                          cv::noArray(), cv::noArray(), errors);
+      int chosen = -1;
+      double chosen_angle = 1e9;
+      for (std::size_t s = 0; s < rvecs.size(); ++s) {
+        const Eigen::Isometry3d T = from_cv(rvecs[s], tvecs[s]);
+        const double a = angle_deg(T.linear().col(2), expected_normal);
+        if (a < chosen_angle) chosen_angle = a, chosen = static_cast<int>(s);
+      }
+      if (chosen < 0) {
+        o.rejected = "no pose";
+        out.markers.push_back(o);
+        continue;
+      }
+      o.T_camera_marker = from_cv(rvecs[chosen], tvecs[chosen]);
+      o.reprojection_px = errors.size() > static_cast<std::size_t>(chosen) ? errors[chosen] : 0.0;
+      const double base_height = (o.T_camera_marker.inverse() * T_base_camera.inverse()).translation().z();
+      if (chosen_angle > params.prior_tolerance_deg) {
+        o.rejected = fmt::format("its normal is {:.0f} deg from the standing surface's", chosen_angle);
+      } else if (std::abs(base_height) > params.max_base_height) {
+        o.rejected = fmt::format("it puts the base {:.3f} m off the marker's surface", base_height);
+      } else if (o.reprojection_px > params.max_reprojection_px) {
+        o.rejected = fmt::format("reprojection error {:.2f} px", o.reprojection_px);
+      } else {
+        o.used = true;
+        const auto local = marker_corners(known->size);
+        for (int c = 0; c < 4; ++c) {
+          const Eigen::Vector3d w = known->T_world_marker * Eigen::Vector3d(local[c].x, local[c].y, local[c].z);
+          world_points.emplace_back(w.x(), w.y(), w.z());
+          image_points.push_back(img[c]);
+        }
+        used_markers.push_back(*known);
+      }
+      out.markers.push_back(o);
+      if (o.used && (best < 0 || o.reprojection_px < out.markers[best].reprojection_px)) best = static_cast<int>(out.markers.size()) - 1;
+    }
+  }
+  if (used_markers.empty()) {
+    out.reason = out.markers.empty() ? "no marker detected" : "no usable marker: " + out.markers.front().rejected;
+    return out;
+  }
+  // Start from the best single marker; with several, refine over all corners at once.
+  const MarkerObservation& first = out.markers[best];
+  Eigen::Isometry3d T_world_camera = map.find(first.dictionary, first.id)->T_world_marker * first.T_camera_marker.inverse();
+  if (used_markers.size() > 1) {
+    const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
+    cv::Mat R(3, 3, CV_64F), rvec, tvec(3, 1, CV_64F);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) R.at<double>(r, c) = T_camera_world.linear()(r, c);
+      tvec.at<double>(r) = T_camera_world.translation()[r];
+    }
+    cv::Rodrigues(R, rvec);
+    cv::solvePnP(world_points, image_points, camera, no_distortion, rvec, tvec, true, cv::SOLVEPNP_ITERATIVE);
+    T_world_camera = from_cv(rvec, tvec).inverse();
+  }
+  // Reprojection over all used corners.
+  const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
+  double sum = 0;
+  for (std::size_t i = 0; i < world_points.size(); ++i) {
+    const Eigen::Vector3d p = T_camera_world * Eigen::Vector3d(world_points[i].x, world_points[i].y, world_points[i].z);
+    const Eigen::Vector2d uv = K.project(p);
+    sum += std::hypot(uv.x() - image_points[i].x, uv.y() - image_points[i].y);
+  }
+  out.reprojection_px = sum / world_points.size();
+  out.T_world_base = T_world_camera * T_base_camera.inverse();
+  out.status = LocalizationStatus::ok;
+  return out;
+}
+
+}  // namespace ara::localization
