@@ -243,11 +243,11 @@ struct RgbdCamera::Impl {
     }
   }
 
-  // True near a decal (within a pixel's worth of its outline, generously: 1 cm).
+  // True on a decal or within 4 mm of it (more than a pixel at the ranges the camera sees it).
   static bool near_decal(const MemberScene& ms, const Eigen::Vector2d& xy) {
     for (const Decal& d : ms.decals) {
       const Eigen::Vector2d q = d.face_to_decal * (xy - d.centre);
-      if (std::abs(q.x()) < d.half_decal + 0.01 && std::abs(q.y()) < d.half_decal + 0.01) return true;
+      if (std::abs(q.x()) < d.half_decal + 0.004 && std::abs(q.y()) < d.half_decal + 0.004) return true;
     }
     return false;
   }

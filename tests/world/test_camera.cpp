@@ -146,8 +146,8 @@ TEST(RgbdCamera, ColourAndLabelsAgreeWithTheCorrosionMask) {
       const Eigen::Vector2d xy = q.head<2>();
       bool under_marker = false;
       for (const auto& mk : w.markers)
-        under_marker |= mk.member == m.name && (xy - mk.xy).lpNorm<Eigen::Infinity>() < mk.size / 2 * 8 / 6 + 1e-3;
-      if (under_marker) {  // the decal, with its quiet zone, and a 1 mm band around it
+        under_marker |= mk.member == m.name && (xy - mk.xy).lpNorm<Eigen::Infinity>() < mk.size / 2 * 8 / 6 + 5e-3;
+      if (under_marker) {  // the decal, its quiet zone, and the 5 mm band where pixels average decal and steel
         if ((xy - w.markers[0].xy).lpNorm<Eigen::Infinity>() < w.markers[0].size / 2 * 8 / 6 - 1e-3) {
           ++on_marker;
           EXPECT_FALSE(defect);
