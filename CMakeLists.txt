@@ -39,6 +39,7 @@ add_subdirectory(src/world)
 add_subdirectory(src/perception)
 add_subdirectory(src/kinematics)
 add_subdirectory(src/localization)
+add_subdirectory(src/control)
 add_subdirectory(bench)
 add_subdirectory(apps/ara)
 

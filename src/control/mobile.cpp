@@ -1,0 +1,204 @@
+#include "ara/control/mobile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "ara/core/error.hpp"
+#include "ara/core/validate.hpp"
+
+namespace ara::control {
+namespace {
+double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+}  // namespace
+
+void DriveParams::validate() const {
+  core::require_positive("drive.wheel_radius", wheel_radius);
+  core::require_positive("drive.track", track);
+  core::require_positive("drive.max_wheel_speed", max_wheel_speed);
+  core::require_non_negative("drive.motor_tau", motor_tau);
+  core::require_in_range("drive.encoder_ticks", encoder_ticks, 1, 1e9);
+  core::require_in_range("drive.slip_mean", slip_mean, 0.0, 0.5);
+  core::require_non_negative("drive.slip_sigma", slip_sigma);
+  core::require_non_negative("drive.gyro_noise", gyro_noise);
+  core::require_finite("drive.gyro_bias", gyro_bias);
+}
+
+DrivePlant::DrivePlant(const DriveParams& params, const Pose2& start, std::uint64_t seed) : p_(params), pose_(start), rng_(seed) {
+  p_.validate();
+}
+
+void DrivePlant::step(double v_left_cmd, double v_right_cmd, double dt) {
+  if (!(dt > 0) || !std::isfinite(v_left_cmd) || !std::isfinite(v_right_cmd)) return;
+  const double lim = p_.max_wheel_speed;
+  const double a = p_.motor_tau > 0 ? 1.0 - std::exp(-dt / p_.motor_tau) : 1.0;
+  v_l_ += a * (std::clamp(v_left_cmd, -lim, lim) - v_l_);
+  v_r_ += a * (std::clamp(v_right_cmd, -lim, lim) - v_r_);
+  std::normal_distribution<double> slip(p_.slip_mean, p_.slip_sigma), gyro_noise(0.0, p_.gyro_noise);
+  // The wheels turn by their speed; the ground moves a little less (slip).
+  const double roll_l = v_l_ * dt, roll_r = v_r_ * dt;
+  const double d_l = roll_l * (1.0 - std::clamp(slip(rng_), 0.0, 0.5));
+  const double d_r = roll_r * (1.0 - std::clamp(slip(rng_), 0.0, 0.5));
+  const double d = 0.5 * (d_l + d_r), dphi = (d_r - d_l) / p_.track;
+  pose_.x += d * std::cos(pose_.phi + 0.5 * dphi);
+  pose_.y += d * std::sin(pose_.phi + 0.5 * dphi);
+  pose_.phi = wrap(pose_.phi + dphi);
+  angle_l_ += roll_l / p_.wheel_radius;
+  angle_r_ += roll_r / p_.wheel_radius;
+  const double per_rad = p_.encoder_ticks / (2.0 * std::numbers::pi);
+  ticks_l_ = static_cast<long>(std::floor(angle_l_ * per_rad));
+  ticks_r_ = static_cast<long>(std::floor(angle_r_ * per_rad));
+  gyro_ = dphi / dt + p_.gyro_bias + gyro_noise(rng_);
+}
+
+Odometry::Odometry(const DriveParams& params, const Pose2& start) : p_(params) {
+  p_.validate();
+  x_ << start.x, start.y, start.phi, 0.0;
+  P_ = Eigen::Vector4d(1e-8, 1e-8, 1e-8, 1e-4).asDiagonal();  // the start is known; the bias is not
+}
+
+void Odometry::update(long ticks_left, long ticks_right, double gyro, double dt) {
+  if (!(dt > 0) || !std::isfinite(gyro)) return;
+  const double per_tick = 2.0 * std::numbers::pi * p_.wheel_radius / p_.encoder_ticks;
+  const double d_l = (ticks_left - last_l_) * per_tick, d_r = (ticks_right - last_r_) * per_tick;
+  last_l_ = ticks_left, last_r_ = ticks_right;
+  const double d = 0.5 * (d_l + d_r);
+  // Predict: distance from the encoders, turn from the gyro less its estimated bias.
+  const double dphi = (gyro - x_[3]) * dt;
+  const double phi_m = x_[2] + 0.5 * dphi;
+  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+  F(0, 2) = -d * std::sin(phi_m);
+  F(1, 2) = d * std::cos(phi_m);
+  F(0, 3) = 0.5 * dt * d * std::sin(phi_m);
+  F(1, 3) = -0.5 * dt * d * std::cos(phi_m);
+  F(2, 3) = -dt;
+  x_[0] += d * std::cos(phi_m);
+  x_[1] += d * std::sin(phi_m);
+  x_[2] = wrap(x_[2] + dphi);
+  const double sd = p_.slip_sigma * std::abs(d) + 0.5 * per_tick;  // distance noise: slip and quantisation
+  const double sg = p_.gyro_noise * dt;
+  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+  Q(0, 0) = Q(1, 1) = sd * sd;
+  Q(2, 2) = sg * sg;
+  Q(3, 3) = 1e-10 * dt;  // the bias drifts slowly, if at all
+  P_ = F * P_ * F.transpose() + Q;
+  // Correct the bias: the encoders' turn rate measures gyro - bias, unbiased but noisy.
+  const double omega_enc = (d_r - d_l) / (p_.track * dt);
+  const double innovation = omega_enc - (gyro - x_[3]);
+  const double r_enc = (std::numbers::sqrt2 * (p_.slip_sigma * std::max(std::abs(d_l), std::abs(d_r)) + per_tick)) / (p_.track * dt);
+  const Eigen::Vector4d H(0, 0, 0, -1);
+  const double S = H.dot(P_ * H) + r_enc * r_enc;
+  const Eigen::Vector4d K = P_ * H / S;
+  x_ += K * innovation;
+  P_ = (Eigen::Matrix4d::Identity() - K * H.transpose()) * P_;
+}
+
+void mix(double v, double omega, const DriveParams& p, double& v_left, double& v_right) {
+  v_left = v - 0.5 * omega * p.track;
+  v_right = v + 0.5 * omega * p.track;
+  const double peak = std::max(std::abs(v_left), std::abs(v_right));
+  if (peak > p.max_wheel_speed) {
+    const double k = p.max_wheel_speed / peak;
+    v_left *= k, v_right *= k;
+  }
+}
+
+const char* to_string(Tracker t) { return t == Tracker::mixed_pid ? "mixed-pid" : "kanayama"; }
+
+Tracker tracker_from_string(const std::string& name) {
+  if (name == "mixed-pid") return Tracker::mixed_pid;
+  if (name == "kanayama") return Tracker::kanayama;
+  throw core::InputError(fmt::format("unknown controller '{}' (mixed-pid, kanayama)", name));
+}
+
+void TrackingParams::validate() const {
+  core::require_positive("tracking.speed", speed);
+  core::require_in_range("tracking.rate_hz", rate_hz, 1.0, 1e5);
+  core::require_positive("tracking.lookahead", lookahead);
+  distance_pid.validate();
+  heading_pid.validate();
+  core::require_non_negative("tracking.k_x", k_x);
+  core::require_non_negative("tracking.k_y", k_y);
+  core::require_non_negative("tracking.k_theta", k_theta);
+  core::require_positive("tracking.timeout_s", timeout_s);
+}
+
+TrackingResult simulate_tracking(const Path& path, const std::string& path_name, Tracker tracker, std::uint64_t seed,
+                                 const TrackingParams& tp, const DriveParams& drive) {
+  tp.validate();
+  drive.validate();
+  const Eigen::Vector2d t0 = path.tangent_at(0);
+  const Pose2 start{path.points().front().x(), path.points().front().y(), std::atan2(t0.y(), t0.x())};
+  DrivePlant plant(drive, start, seed);
+  Odometry odometry(drive, start);
+  Pid distance_loop(tp.distance_pid), heading_loop(tp.heading_pid);
+  TrackingResult out;
+  out.path = path_name;
+  out.controller = to_string(tracker);
+  const double dt = 1.0 / tp.rate_hz;
+  const double duration = path.length() / tp.speed;
+  out.samples.reserve(static_cast<std::size_t>((duration + 10.0) * tp.rate_hz) + 1);
+  std::size_t hint_est = 0, hint_true = 0;
+  double sum2 = 0, sum_h2 = 0;
+  std::size_t n = 0;
+  const double ds = 0.005;
+  for (double t = 0; t < tp.timeout_s; t += dt) {
+    const Pose2 c = odometry.pose();
+    const double s_ref = std::min(tp.speed * t, path.length());
+    const Eigen::Vector2d R = path.point_at(s_ref), T_r = path.tangent_at(s_ref);
+    const double phi_r = std::atan2(T_r.y(), T_r.x());
+    // Eq. 5: the tracking error in the robot's frame.
+    const double dx = R.x() - c.x, dy = R.y() - c.y;
+    const double e1 = std::cos(c.phi) * dx + std::sin(c.phi) * dy;
+    const double e2 = -std::sin(c.phi) * dx + std::cos(c.phi) * dy;
+    const double e3 = wrap(phi_r - c.phi);
+    double v = 0, omega = 0;
+    if (tracker == Tracker::mixed_pid) {
+      // Loop 1 on the discrete tracking point R(t); loop 2 on the heading to the path point a
+      // lookahead ahead of the robot, atan2(y_r - y_c, x_r - x_c); the mixer makes wheel speeds.
+      v = tp.speed * std::cos(e3) + distance_loop.update(0.0, -e1, dt);
+      const double s_here = path.project({c.x, c.y}, hint_est);
+      const Eigen::Vector2d target = path.point_at(std::min(s_here + tp.lookahead, path.length() + tp.lookahead));
+      const double heading_error = wrap(std::atan2(target.y() - c.y, target.x() - c.x) - c.phi);
+      omega = heading_loop.update(0.0, -heading_error, dt);
+    } else {
+      // Kanayama et al.'s law on the error dynamics of Eq. 6, with the path's curvature as omega_r.
+      const Eigen::Vector2d ahead = path.tangent_at(std::min(s_ref + ds, path.length()));
+      const double omega_r = s_ref < path.length() ? tp.speed * wrap(std::atan2(ahead.y(), ahead.x()) - phi_r) / ds : 0.0;
+      const double vr = s_ref < path.length() ? tp.speed : 0.0;
+      v = vr * std::cos(e3) + tp.k_x * e1;
+      omega = omega_r + tp.speed * (tp.k_y * e2 + tp.k_theta * std::sin(e3));
+    }
+    double v_l = 0, v_r = 0;
+    mix(v, omega, drive, v_l, v_r);
+    plant.step(v_l, v_r, dt);
+    odometry.update(plant.ticks_left(), plant.ticks_right(), plant.gyro(), dt);
+
+    const Pose2& truth = plant.truth();
+    double lateral = 0;
+    const double s_true = path.project({truth.x, truth.y}, hint_true, &lateral);
+    const Eigen::Vector2d tan = path.tangent_at(s_true);
+    const double heading_error = wrap(truth.phi - std::atan2(tan.y(), tan.x()));
+    const Pose2 est = odometry.pose();
+    out.samples.push_back({t + dt, truth.x, truth.y, truth.phi, est.x, est.y, lateral, heading_error});
+    sum2 += lateral * lateral;
+    sum_h2 += heading_error * heading_error;
+    out.max_mm = std::max(out.max_mm, 1000 * std::abs(lateral));
+    ++n;
+    if (s_ref >= path.length() && (Eigen::Vector2d(est.x, est.y) - path.points().back()).norm() < 0.005) {
+      out.completed = true;
+      out.time_s = t + dt;
+      break;
+    }
+  }
+  if (!out.completed) out.time_s = tp.timeout_s;
+  out.rms_mm = 1000 * std::sqrt(sum2 / std::max<std::size_t>(1, n));
+  out.heading_rms_deg = std::sqrt(sum_h2 / std::max<std::size_t>(1, n)) * 180 / std::numbers::pi;
+  const Pose2 est = odometry.pose(), truth = plant.truth();
+  out.odometry_error_mm = 1000 * std::hypot(est.x - truth.x, est.y - truth.y);
+  return out;
+}
+
+}  // namespace ara::control
