@@ -125,57 +125,66 @@ void TrackingParams::validate() const {
   core::require_positive("tracking.timeout_s", timeout_s);
 }
 
+TrackingController::TrackingController(const Path& path, Tracker tracker, const TrackingParams& params, const DriveParams& drive)
+    : path_(path), tracker_(tracker), p_(params), drive_(drive), distance_loop_(params.distance_pid), heading_loop_(params.heading_pid) {
+  p_.validate();
+  drive_.validate();
+}
+
+void TrackingController::step(const Pose2& c, double t, double dt, double& v_left, double& v_right) {
+  const double s_ref = std::min(p_.speed * t, path_.length());
+  const Eigen::Vector2d R = path_.point_at(s_ref), T_r = path_.tangent_at(s_ref);
+  const double phi_r = std::atan2(T_r.y(), T_r.x());
+  // Eq. 5: the tracking error in the robot's frame.
+  const double dx = R.x() - c.x, dy = R.y() - c.y;
+  const double e1 = std::cos(c.phi) * dx + std::sin(c.phi) * dy;
+  const double e2 = -std::sin(c.phi) * dx + std::cos(c.phi) * dy;
+  const double e3 = wrap(phi_r - c.phi);
+  double v = 0, omega = 0;
+  if (tracker_ == Tracker::mixed_pid) {
+    // Loop 1 on the discrete tracking point R(t); loop 2 on the heading to the path point a
+    // lookahead ahead of the robot, atan2(y_r - y_c, x_r - x_c); the mixer makes wheel speeds.
+    v = p_.speed * std::cos(e3) + distance_loop_.update(0.0, -e1, dt);
+    const double s_here = path_.project({c.x, c.y}, hint_);
+    const Eigen::Vector2d target = path_.point_at(std::min(s_here + p_.lookahead, path_.length() + p_.lookahead));
+    const double heading_error = wrap(std::atan2(target.y() - c.y, target.x() - c.x) - c.phi);
+    omega = heading_loop_.update(0.0, -heading_error, dt);
+  } else {
+    // Kanayama et al.'s law on the error dynamics of Eq. 6, with the path's curvature as omega_r.
+    constexpr double ds = 0.005;
+    const Eigen::Vector2d ahead = path_.tangent_at(std::min(s_ref + ds, path_.length()));
+    const bool moving = s_ref < path_.length();
+    const double omega_r = moving ? p_.speed * wrap(std::atan2(ahead.y(), ahead.x()) - phi_r) / ds : 0.0;
+    v = (moving ? p_.speed : 0.0) * std::cos(e3) + p_.k_x * e1;
+    omega = omega_r + p_.speed * (p_.k_y * e2 + p_.k_theta * std::sin(e3));
+  }
+  mix(v, omega, drive_, v_left, v_right);
+}
+
+bool TrackingController::done(const Pose2& c, double t) const {
+  return p_.speed * t >= path_.length() && (Eigen::Vector2d(c.x, c.y) - path_.points().back()).norm() < 0.005;
+}
+
 TrackingResult simulate_tracking(const Path& path, const std::string& path_name, Tracker tracker, std::uint64_t seed,
                                  const TrackingParams& tp, const DriveParams& drive) {
-  tp.validate();
-  drive.validate();
+  TrackingController controller(path, tracker, tp, drive);
   const Eigen::Vector2d t0 = path.tangent_at(0);
   const Pose2 start{path.points().front().x(), path.points().front().y(), std::atan2(t0.y(), t0.x())};
   DrivePlant plant(drive, start, seed);
   Odometry odometry(drive, start);
-  Pid distance_loop(tp.distance_pid), heading_loop(tp.heading_pid);
   TrackingResult out;
   out.path = path_name;
   out.controller = to_string(tracker);
   const double dt = 1.0 / tp.rate_hz;
-  const double duration = path.length() / tp.speed;
-  out.samples.reserve(static_cast<std::size_t>((duration + 10.0) * tp.rate_hz) + 1);
-  std::size_t hint_est = 0, hint_true = 0;
+  out.samples.reserve(static_cast<std::size_t>((path.length() / tp.speed + 10.0) * tp.rate_hz) + 1);
+  std::size_t hint_true = 0, n = 0;
   double sum2 = 0, sum_h2 = 0;
-  std::size_t n = 0;
-  const double ds = 0.005;
   for (double t = 0; t < tp.timeout_s; t += dt) {
-    const Pose2 c = odometry.pose();
-    const double s_ref = std::min(tp.speed * t, path.length());
-    const Eigen::Vector2d R = path.point_at(s_ref), T_r = path.tangent_at(s_ref);
-    const double phi_r = std::atan2(T_r.y(), T_r.x());
-    // Eq. 5: the tracking error in the robot's frame.
-    const double dx = R.x() - c.x, dy = R.y() - c.y;
-    const double e1 = std::cos(c.phi) * dx + std::sin(c.phi) * dy;
-    const double e2 = -std::sin(c.phi) * dx + std::cos(c.phi) * dy;
-    const double e3 = wrap(phi_r - c.phi);
-    double v = 0, omega = 0;
-    if (tracker == Tracker::mixed_pid) {
-      // Loop 1 on the discrete tracking point R(t); loop 2 on the heading to the path point a
-      // lookahead ahead of the robot, atan2(y_r - y_c, x_r - x_c); the mixer makes wheel speeds.
-      v = tp.speed * std::cos(e3) + distance_loop.update(0.0, -e1, dt);
-      const double s_here = path.project({c.x, c.y}, hint_est);
-      const Eigen::Vector2d target = path.point_at(std::min(s_here + tp.lookahead, path.length() + tp.lookahead));
-      const double heading_error = wrap(std::atan2(target.y() - c.y, target.x() - c.x) - c.phi);
-      omega = heading_loop.update(0.0, -heading_error, dt);
-    } else {
-      // Kanayama et al.'s law on the error dynamics of Eq. 6, with the path's curvature as omega_r.
-      const Eigen::Vector2d ahead = path.tangent_at(std::min(s_ref + ds, path.length()));
-      const double omega_r = s_ref < path.length() ? tp.speed * wrap(std::atan2(ahead.y(), ahead.x()) - phi_r) / ds : 0.0;
-      const double vr = s_ref < path.length() ? tp.speed : 0.0;
-      v = vr * std::cos(e3) + tp.k_x * e1;
-      omega = omega_r + tp.speed * (tp.k_y * e2 + tp.k_theta * std::sin(e3));
-    }
     double v_l = 0, v_r = 0;
-    mix(v, omega, drive, v_l, v_r);
+    controller.step(odometry.pose(), t, dt, v_l, v_r);
     plant.step(v_l, v_r, dt);
     odometry.update(plant.ticks_left(), plant.ticks_right(), plant.gyro(), dt);
-
+    // Measured against the truth: distance to the path and heading against its tangent.
     const Pose2& truth = plant.truth();
     double lateral = 0;
     const double s_true = path.project({truth.x, truth.y}, hint_true, &lateral);
@@ -187,7 +196,7 @@ TrackingResult simulate_tracking(const Path& path, const std::string& path_name,
     sum_h2 += heading_error * heading_error;
     out.max_mm = std::max(out.max_mm, 1000 * std::abs(lateral));
     ++n;
-    if (s_ref >= path.length() && (Eigen::Vector2d(est.x, est.y) - path.points().back()).norm() < 0.005) {
+    if (controller.done(est, t)) {
       out.completed = true;
       out.time_s = t + dt;
       break;

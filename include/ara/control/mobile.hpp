@@ -93,6 +93,24 @@ struct TrackingParams {
   void validate() const;
 };
 
+/// One tracking law on one path: wheel commands from the pose estimate; no allocation, no throw.
+class TrackingController {
+ public:
+  TrackingController(const Path& path, Tracker tracker, const TrackingParams& params = {}, const DriveParams& drive = {});
+  /// Wheel commands (m/s) at time t (s since the start) for the estimated pose, the loops stepped by dt.
+  void step(const Pose2& estimate, double t, double dt, double& v_left, double& v_right);
+  /// True once the reference has reached the path's end and the estimate is within 5 mm of it.
+  bool done(const Pose2& estimate, double t) const;
+
+ private:
+  const Path& path_;
+  Tracker tracker_;
+  TrackingParams p_;
+  DriveParams drive_;
+  Pid distance_loop_, heading_loop_;
+  std::size_t hint_ = 0;
+};
+
 struct TrackingSample {
   double t, x, y, phi, x_est, y_est, cross_track, heading_error;
 };
