@@ -3,6 +3,7 @@
 
 #include "cli.hpp"
 #include "ara/perception/switching.hpp"
+#include "control_bench.hpp"
 #include "ik_bench.hpp"
 #include "perception_bench.hpp"
 #include "render_bench.hpp"
@@ -43,6 +44,23 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
                               r["pcl_ms"].get<double>(), r["ours_ms"].get<double>(), r["ratio"].get<double>(),
                               r["ours_total_ms"].get<double>(), r["frames"].get<int>(), r["runs_per_frame"].get<int>(),
                               r["cpu"].get<std::string>()));
+    };
+  });
+
+  auto cseed = std::make_shared<std::uint64_t>(1);
+  CLI::App* ctl = bench->add_subcommand("control", "tracking on every path with both laws, magnet transitions and faults, step cost");
+  ctl->add_option("--seed", *cseed, "noise seed")->capture_default_str();
+  ctl->callback([cseed, &out, &run] {
+    run = [cseed, &out] {
+      const nlohmann::json r = bench::bench_control(*cseed);
+      std::string human = fmt::format("control, seed {}:\n", *cseed);
+      for (const auto& t : r["tracking"])
+        human += fmt::format("  {:10} {:10} cross-track RMS {:.2f} mm max {:.2f} mm, heading RMS {:.2f} deg, {:.1f} s\n",
+                             t["path"].get<std::string>(), t["controller"].get<std::string>(), t["rms_mm"].get<double>(),
+                             t["max_mm"].get<double>(), t["heading_rms_deg"].get<double>(), t["time_s"].get<double>());
+      if (r.contains("magnet")) human += "  magnet: " + r["magnet"].dump() + "\n";
+      human += fmt::format("  one tracking step (controller + odometry): {:.0f} ns", r["step_ns"].get<double>());
+      out.emit(r, human);
     };
   });
 

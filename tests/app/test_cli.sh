@@ -87,5 +87,12 @@ expect localize-bad-intrinsics 2 "fx" -- "$ara" localize "$tmp/f.png" --intrinsi
 expect localize-no-image 2 "unreadable" -- "$ara" localize "$tmp/none.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
 expect localize-bad-map 2 "missing required key 'pose'" -- "$ara" localize "$tmp/f.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$src/worlds/girder.yaml" --extrinsics $ex
 
+# ara control track / bench control.
+expect track 0 '"rms_mm":' -- "$ara" --json control track --path arc --controller kanayama --plot "$tmp/t.png"
+[ -s "$tmp/t.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL track wrote no --plot"; }
+expect track-bad-path 2 "unknown path 'zigzag'" -- "$ara" control track --path zigzag
+expect track-bad-controller 2 "unknown controller" -- "$ara" control track --controller pure-pursuit
+expect bench-control 0 '"step_ns":' -- "$ara" --json bench control
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,0 +1,42 @@
+#include "control_bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "ara/control/mobile.hpp"
+
+namespace ara::bench {
+
+nlohmann::json bench_control(std::uint64_t seed) {
+  nlohmann::json tracking = nlohmann::json::array();
+  for (const char* name : {"straight", "arc", "s-curve", "lawnmower"})
+    for (control::Tracker tr : {control::Tracker::mixed_pid, control::Tracker::kanayama}) {
+      const control::TrackingResult r = control::simulate_tracking(control::make_path(name), name, tr, seed);
+      tracking.push_back({{"path", r.path}, {"controller", r.controller}, {"rms_mm", r.rms_mm}, {"max_mm", r.max_mm},
+                          {"heading_rms_deg", r.heading_rms_deg}, {"time_s", r.time_s}, {"completed", r.completed}});
+    }
+  // The cost of one tracking step (controller + odometry update), median of batches.
+  const control::Path path = control::make_path("lawnmower");
+  control::TrackingController controller(path, control::Tracker::mixed_pid);
+  control::DriveParams drive;
+  control::DrivePlant plant(drive, {}, seed);
+  control::Odometry odometry(drive, {});
+  std::vector<double> ns;
+  double t = 0;
+  for (int batch = 0; batch < 50; ++batch) {
+    double v_l = 0, v_r = 0, work = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < 100; ++i, t += 0.01) {
+      controller.step(odometry.pose(), t, 0.01, v_l, v_r);
+      odometry.update(plant.ticks_left(), plant.ticks_right(), plant.gyro(), 0.01);
+      work += v_l;
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / 100.0 + 0.0 * work);
+    for (int i = 0; i < 100; ++i) plant.step(v_l, v_r, 0.01);  // keep the sensors moving (not timed)
+  }
+  std::sort(ns.begin(), ns.end());
+  return {{"tracking", tracking}, {"step_ns", ns[ns.size() / 2]}, {"seed", seed}};
+}
+
+}  // namespace ara::bench
