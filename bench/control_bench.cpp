@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "ara/control/magnet.hpp"
 #include "ara/control/mobile.hpp"
 
 namespace ara::bench {
@@ -36,7 +37,29 @@ nlohmann::json bench_control(std::uint64_t seed) {
     for (int i = 0; i < 100; ++i) plant.step(v_l, v_r, 0.01);  // keep the sensors moving (not timed)
   }
   std::sort(ns.begin(), ns.end());
-  return {{"tracking", tracking}, {"step_ns", ns[ns.size() / 2]}, {"seed", seed}};
+  // The magnet array: lift-off and touch-down, and the worst fault-detection latency.
+  const control::MagnetRunResult lift = control::simulate_transition(control::MagnetMode::touched, control::MagnetMode::untouched, 1.0, seed);
+  const control::MagnetRunResult touch = control::simulate_transition(control::MagnetMode::untouched, control::MagnetMode::touched, 1.0, seed);
+  double worst_detect = 0;
+  bool all_safe = true;
+  nlohmann::json faults = nlohmann::json::array();
+  for (control::MagnetFault f : {control::MagnetFault::sensor_stuck, control::MagnetFault::sensor_out_of_range,
+                                 control::MagnetFault::sensor_disagree, control::MagnetFault::motor_stalled}) {
+    const control::FaultRunResult r = control::simulate_fault(f, seed);
+    const bool right = r.detected == f;
+    worst_detect = std::max(worst_detect, r.detect_ms < 0 || !right ? 1e9 : r.detect_ms);
+    all_safe = all_safe && r.safe && right;
+    faults.push_back({{"fault", control::to_string(f)}, {"detected", control::to_string(r.detected)}, {"detect_ms", r.detect_ms}, {"safe", r.safe}});
+  }
+  const nlohmann::json magnet = {{"settle_s", lift.settle_s},
+                                 {"min_gap_mm", lift.min_gap_mm},
+                                 {"retouched", lift.retouched},
+                                 {"side_mismatch_mm", std::max(lift.side_mismatch_mm, touch.side_mismatch_mm)},
+                                 {"touch_s", touch.touch_s},
+                                 {"fault_detect_ms", worst_detect},
+                                 {"faults_safe", all_safe},
+                                 {"faults", faults}};
+  return {{"tracking", tracking}, {"magnet", magnet}, {"step_ns", ns[ns.size() / 2]}, {"seed", seed}};
 }
 
 }  // namespace ara::bench

@@ -92,7 +92,11 @@ expect track 0 '"rms_mm":' -- "$ara" --json control track --path arc --controlle
 [ -s "$tmp/t.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL track wrote no --plot"; }
 expect track-bad-path 2 "unknown path 'zigzag'" -- "$ara" control track --path zigzag
 expect track-bad-controller 2 "unknown controller" -- "$ara" control track --controller pure-pursuit
-expect bench-control 0 '"step_ns":' -- "$ara" --json bench control
+expect bench-control 0 '"fault_detect_ms":' -- "$ara" --json bench control
+expect magnet-lift 0 '"final_status":"untouched"' -- "$ara" --json control magnet --from touched --to untouched --plot "$tmp/m.png"
+[ -s "$tmp/m.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL magnet wrote no --plot"; }
+expect magnet-touch 0 '"final_status":"touched"' -- "$ara" --json control magnet --from untouched --to touched
+expect magnet-bad 2 "unknown magnet mode 'half'" -- "$ara" control magnet --from half --to touched
 
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -136,9 +136,11 @@ struct MagnetControlParams {
   double untouched_gap_m = 1.0e-3;        // m, the untouched-mode gap
   double pwm_limit = 255.0;               // PWM counts, limit of each side's command
   // One per side on its own gap: kp PWM/mm, ki PWM/(mm s). (The public firmware: 40, 10, 0, one sensor.)
-  PidGains side_pid{.kp = 300.0, .ki = 1500.0, .output_min = -255.0, .output_max = 255.0};
+  PidGains side_pid{.kp = 300.0, .ki = 600.0, .output_min = -255.0, .output_max = 255.0};
   // Levelling, on g_left - g_right (mm, set point 0): its output is added left and subtracted right.
-  PidGains level_pid{.kp = 600.0, .ki = 3000.0, .output_min = -150.0, .output_max = 150.0};
+  // Stiffer than the per-side loops: the tilt must stay within 0.1 mm, the heave rides on the feedforward.
+  PidGains level_pid{.kp = 1500.0, .ki = 3000.0, .output_min = -150.0, .output_max = 150.0};
+  double rate_feedforward = 18.0;         // PWM per mm/s of set-point ramp, added to both sides (no-load: 20)
   double lift_rate_m_per_s = 6.0e-3;      // m/s, set-point ramp away from the steel
   double lower_rate_m_per_s = 8.0e-3;     // m/s, set-point ramp towards the steel
   double filter_alpha = 0.3;              // weight of a new reading in the gap filter (1: none)
@@ -155,17 +157,19 @@ struct MagnetControlParams {
   int stuck_samples = 20;                 // identical readings in a row: sensor_stuck (the noise makes a live sensor change)
   double disagree_tolerance_m = 0.3e-3;   // m, |left - right| beyond this ...
   int disagree_samples = 3;               // ... this many samples in a row: sensor_disagree
-  double stall_pwm = 100.0;               // PWM counts, a command at least this large ...
-  int stall_samples = 15;                 // ... for this many samples (<= 100) ...
-  double stall_motion_m = 0.03e-3;        // m, ... that moved the filtered gap less than this: motor_stalled
+  double stall_pwm = 180.0;               // PWM counts, a command at least this large ...
+  int stall_samples = 20;                 // ... for this many samples (<= 100) ...
+  double stall_motion_m = 0.06e-3;        // m, ... that moved the gap (mean of 8 readings) less than this: motor_stalled
   /// Throws ParameterError naming the field and its value.
   void validate() const;
 };
 
 /// Two-sensor distance control of one array: a PID per side on its own gap following a ramped set
 /// point, a levelling PID on the difference, the touch sequence (descend, press, confirm, hold),
-/// and fault detection. On a fault both motors get PWM 0 (the self-locking screws hold the array)
-/// and the fault is latched until reset(). update() neither allocates nor throws.
+/// and fault detection. A reading that is invalid or disagrees gets PWM 0 at once; a fault (latched
+/// until reset()) gets PWM 0 on both motors: the self-locking screws hold the array where it is
+/// (a back-drivable screw would creep towards the steel, about 0.15 mm/s at 1 mm with the defaults).
+/// update() neither allocates nor throws.
 class MagnetArrayController {
  public:
   explicit MagnetArrayController(const MagnetControlParams& params = {});  // validates
@@ -190,6 +194,7 @@ class MagnetArrayController {
 
  private:
   enum class Phase { track, descend, touched };
+  static constexpr int kStallAverage = 8;  // readings averaged for the stall check's gap
   struct Side {
     Pid pid;
     double filtered = 0.0;     // m
@@ -199,7 +204,10 @@ class MagnetArrayController {
     int same_count = 0;
     int stall_count = 0;
     bool pressing = false;
-    std::array<double, kMaxStallSamples + 1> history{};  // filtered gaps, a ring
+    std::array<double, kStallAverage> recent{};             // last readings, a ring
+    double recent_sum = 0.0;
+    std::array<double, kMaxStallSamples + 1> history{};     // their averages, a ring
+    long stored = 0;                                        // readings stored since reset
   };
   void start_phase(Phase phase);
   void latch(MagnetFault fault, MagnetFaultSide side, double value_m);
