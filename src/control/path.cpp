@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "ara/control/coverage.hpp"
 #include "ara/core/error.hpp"
 
 namespace ara::control {
@@ -95,18 +96,25 @@ Path make_path(const std::string& name) {
     append_arc(p, {0, 0.25}, 0.25, -pi / 2, 0);          // left 90 deg, ends at (0.25, 0.25) heading +y
     append_arc(p, {0.5, 0.25}, 0.25, pi, pi / 2);        // right 90 deg, ends at (0.5, 0.5) heading +x
   } else if (name == "lawnmower") {
-    const double w = 0.6, spacing = 0.1;
-    const int lanes = 5;  // over 0.4 m
-    for (int k = 0; k < lanes; ++k) {
-      const double y = k * spacing;
-      const bool forward = k % 2 == 0;
-      append_line(p, {forward ? w : 0.0, y});
-      if (k + 1 < lanes) {
-        const Eigen::Vector2d c(forward ? w : 0.0, y + spacing / 2);
-        if (forward)
-          append_arc(p, c, spacing / 2, -pi / 2, pi / 2);      // turn left at the right end
+    // The coverage planner's lanes over a plate whose safe band (a 0.17 m margin) is 0.6 x 0.4 m,
+    // 0.1 m apart, joined by half circles.
+    CoverageParams cp;
+    cp.camera_footprint = 0.125, cp.overlap = 0.2;
+    core::Region plate;
+    plate.outline = {{-cp.margin, -cp.margin}, {0.6 + cp.margin, -cp.margin}, {0.6 + cp.margin, 0.4 + cp.margin}, {-cp.margin, 0.4 + cp.margin}};
+    const auto lanes = coverage_lanes(plate, cp);
+    p.clear();
+    for (std::size_t k = 0; k < lanes.size(); ++k) {
+      const Eigen::Vector2d a = lanes[k].front(), b = lanes[k].back();
+      if (p.empty()) p.push_back(a);
+      append_line(p, b);
+      if (k + 1 < lanes.size()) {
+        const double r = 0.5 * (lanes[k + 1].front().y() - b.y());
+        const Eigen::Vector2d c(b.x(), b.y() + r);
+        if (b.x() > a.x())
+          append_arc(p, c, r, -pi / 2, pi / 2);       // turn left at the right end
         else
-          append_arc(p, c, spacing / 2, -pi / 2, -3 * pi / 2); // turn right at the left end
+          append_arc(p, c, r, -pi / 2, -3 * pi / 2);  // turn right at the left end
       }
     }
   } else {

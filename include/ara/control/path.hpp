@@ -32,7 +32,8 @@ class Path {
 
 /// The benchmark's paths, starting at the origin heading +x, sampled every 5 mm:
 /// straight (1 m), arc (radius 0.3 m, 90 deg), s-curve (two 90 deg arcs of 0.25 m, opposite), and
-/// lawnmower (boustrophedon over 0.6 x 0.4 m, lanes 0.1 m apart joined by half circles).
+/// lawnmower (coverage_lanes' boustrophedon over a 0.6 x 0.4 m safe band, lanes 0.1 m apart, joined
+/// by half circles).
 Path make_path(const std::string& name);
 
 /// Appends to `points` a straight segment to `to`, or an arc, sampled every `step` (m).
