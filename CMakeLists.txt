@@ -40,6 +40,7 @@ add_subdirectory(src/perception)
 add_subdirectory(src/kinematics)
 add_subdirectory(src/localization)
 add_subdirectory(src/control)
+add_subdirectory(src/planning)
 add_subdirectory(bench)
 add_subdirectory(apps/ara)
 
