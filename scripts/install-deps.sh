@@ -15,6 +15,7 @@ packages=(
   libopencv-dev libopencv-contrib-dev   # images, PNG io, ArUco dictionaries
   liburdfdom-dev         # the robot model (URDF)
   liborocos-kdl-dev      # baseline inverse kinematics
+  libfcl-dev             # collision checking for jump planning
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -35,6 +35,31 @@ Eigen::Isometry3d marker_pose(const World& world, const Marker& marker) {
   return world.members[i].pose * core::pose_from_xyz_rpy({marker.xy.x(), marker.xy.y(), 0}, {0, 0, marker.yaw});
 }
 
+MemberMesh member_mesh(const Member& m) {
+  const core::Triangulation tri = core::triangulate(m.face);
+  const int n = static_cast<int>(tri.vertices.size());
+  MemberMesh out;
+  for (int layer = 0; layer < 2; ++layer)
+    for (const auto& v : tri.vertices) out.vertices.push_back(m.pose * Eigen::Vector3d(v.x(), v.y(), layer ? -m.thickness : 0.0));
+  for (const auto& t : tri.triangles) {
+    out.triangles.push_back(t);
+    out.triangles.push_back({t[0] + n, t[2] + n, t[1] + n});
+  }
+  // Side walls: two triangles per boundary edge of the outline and of every hole.
+  int start = 0;
+  auto ring = [&](std::size_t count) {
+    for (std::size_t i = 0; i < count; ++i) {
+      const int a = start + static_cast<int>(i), b = start + static_cast<int>((i + 1) % count);
+      out.triangles.push_back({a, b, b + n});
+      out.triangles.push_back({a, b + n, a + n});
+    }
+    start += static_cast<int>(count);
+  };
+  ring(m.face.outline.size());
+  for (const auto& h : m.face.holes) ring(h.size());
+  return out;
+}
+
 Eigen::Vector3d to_member(const Member& member, const Eigen::Vector3d& p_world) {
   return member.pose.inverse() * p_world;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Simulated steel structures: members are plates (a polygon with holes in the member's x-y plane,
 // extruded to z in [-thickness, 0]); the top face z = 0 is the surface the robot stands on.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -68,6 +69,13 @@ World parse_world(const std::string& yaml_text, const std::string& source_name);
 /// T_world_marker of a decal in OpenCV's marker frame (origin at the centre, x right, y up, z out of
 /// the face): the member's face frame turned by the decal's yaw.
 Eigen::Isometry3d marker_pose(const World& world, const Marker& marker);
+
+/// A member as a closed triangle mesh in the world frame (top, bottom and side faces).
+struct MemberMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> triangles;
+};
+MemberMesh member_mesh(const Member& member);
 
 /// T_member_world applied to a world point: face coordinates (x, y) and height above the top face.
 Eigen::Vector3d to_member(const Member& member, const Eigen::Vector3d& p_world);

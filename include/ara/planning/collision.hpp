@@ -1,0 +1,49 @@
+#pragma once
+// Collision checking for jump planning (FCL): the robot's collision boxes against each other and
+// against the environment given as plain triangle meshes (from the world file in simulation, from
+// perception's surfaces on the robot; this module does not include ara::world).
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "ara/kinematics/robot_model.hpp"
+
+namespace ara::planning {
+
+struct Mesh {
+  std::string name;
+  std::vector<Eigen::Vector3d> vertices;        // m, in the standing foot's (base) frame
+  std::vector<std::array<int, 3>> triangles;
+};
+
+struct ContactAllowance {
+  std::string standing_surface;   // the standing foot's box may touch this mesh
+  std::string landing_surface;    // the landing foot's box may touch this mesh (final approach only)
+};
+
+struct CollisionReport {
+  bool collision = false;
+  std::string first;  // "link_a / link_b" or "link / mesh" of the first collision found
+};
+
+class CollisionChecker {
+ public:
+  /// Robot boxes from the model; `environment` in the base frame. Links adjacent along the chain
+  /// (sharing a joint) are not checked against each other.
+  CollisionChecker(const kinematics::RobotModel& robot, std::vector<Mesh> environment);
+  ~CollisionChecker();
+  CollisionChecker(const CollisionChecker&) = delete;
+  CollisionChecker& operator=(const CollisionChecker&) = delete;
+
+  CollisionReport check(const kinematics::JointVector& q, const ContactAllowance& allow = {}) const;
+  std::size_t pairs_checked() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ara::planning
