@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   CLI::App app{"ara: autonomy framework of the ARA steel-bridge inspection robot"};
   app.set_version_flag("--version", std::string("ara ") + ara::core::kVersion);
   app.require_subcommand(1);
+  app.fallthrough();  // --json and --log-level also after the verb: `ara render ... --json`
   ara::app::Output out;
   std::string log_level = "warn";
   app.add_flag("--json", out.json, "machine-readable output on stdout");

@@ -25,6 +25,7 @@ expect() {  # expect NAME WANT_RC GREP_PATTERN(stdout+stderr) -- command...
 }
 
 expect version 0 "ara 0.1.0" -- "$ara" --version
+expect json-after-verb 0 '"pose":\[' -- "$ara" fk --q 0 0 0 0 0 0 --json --urdf "$src/models/ara.urdf"
 expect help 0 "render" -- "$ara" --help
 expect no-verb 2 "" -- "$ara"
 expect unknown-verb 2 "" -- "$ara" fly
