@@ -31,6 +31,7 @@ pkg_check_modules(PCL_SEG REQUIRED IMPORTED_TARGET pcl_segmentation>=1.13 pcl_fi
 find_package(embree 3 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs aruco calib3d)
 find_package(fcl 0.7 REQUIRED)
+find_package(ompl 1.5 REQUIRED)
 find_package(Threads REQUIRED)
 
 include(cmake/ara_module.cmake)

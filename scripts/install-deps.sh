@@ -16,6 +16,7 @@ packages=(
   liburdfdom-dev         # the robot model (URDF)
   liborocos-kdl-dev      # baseline inverse kinematics
   libfcl-dev             # collision checking for jump planning
+  libompl-dev            # RRT-Connect for jump planning
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -5,6 +5,7 @@
 #include "ara/perception/switching.hpp"
 #include "control_bench.hpp"
 #include "ik_bench.hpp"
+#include "jump_bench.hpp"
 #include "perception_bench.hpp"
 #include "render_bench.hpp"
 
@@ -60,6 +61,23 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
                              t["max_mm"].get<double>(), t["heading_rms_deg"].get<double>(), t["time_s"].get<double>());
       if (r.contains("magnet")) human += "  magnet: " + r["magnet"].dump() + "\n";
       human += fmt::format("  one tracking step (controller + odometry): {:.0f} ns", r["step_ns"].get<double>());
+      out.emit(r, human);
+    };
+  });
+
+  auto jopts = std::make_shared<bench::JumpBenchOptions>();
+  CLI::App* jump = bench->add_subcommand("jump", "jump planning: ours vs plain OMPL RRT-Connect on the same feasible queries");
+  jump->add_option("--count", jopts->count, "queries")->capture_default_str()->check(CLI::Range(1, 100000));
+  jump->add_option("--seed", jopts->seed, "query seed")->capture_default_str();
+  jump->add_option("--urdf", jopts->urdf, "robot model")->capture_default_str();
+  jump->callback([jopts, &out, &run] {
+    run = [jopts, &out] {
+      const nlohmann::json r = bench::bench_jump(*jopts);
+      std::string human = fmt::format("jump, {} queries:\n", r["queries"].get<int>());
+      for (const char* m : {"ours", "baseline"})
+        human += fmt::format("  {:9} solved {:.3f}, valid {:.3f}, median {:.1f} ms, p95 {:.1f} ms, length {:.2f} rad\n", m,
+                             r[m]["success_rate"].get<double>(), r[m]["valid_rate"].get<double>(), r[m]["median_ms"].get<double>(),
+                             r[m]["p95_ms"].get<double>(), r[m]["path_length_rad"].get<double>());
       out.emit(r, human);
     };
   });

@@ -1,4 +1,5 @@
 ara_module(planning
-  SOURCES jump_sequence.cpp collision.cpp
+  SOURCES jump_sequence.cpp collision.cpp jump_planner.cpp
   PUBLIC_DEPS ara::core ara::kinematics
-  PRIVATE_DEPS fmt::fmt fcl)
+  PRIVATE_DEPS fmt::fmt fcl ${OMPL_LIBRARIES})
+target_include_directories(ara_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -1,0 +1,20 @@
+#pragma once
+// Jump planning: ours against plain OMPL RRT-Connect on the same feasible queries.
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace ara::bench {
+
+struct JumpBenchOptions {
+  int count = 100;
+  std::uint64_t seed = 1;
+  std::string urdf = "models/ara.urdf";
+};
+
+/// Feasible queries over four scene types (floor to a perpendicular wall, floor to a plate 7 cm
+/// lower, across a gap, wall to floor), each solved by ours and by the baseline.
+nlohmann::json bench_jump(const JumpBenchOptions& options);
+
+}  // namespace ara::bench

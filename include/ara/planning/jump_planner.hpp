@@ -1,0 +1,61 @@
+#pragma once
+// Planning the landing foot's motion for an inch-worm jump: goal states from IK of a stand-off
+// above the landing pose, RRT-Connect (OMPL) in joint space with FCL validity checking, shortcut
+// and smoothing with every state re-checked densely, a straight approach along the target's
+// normal, and a time parameterisation within the joint limits that starts and ends at rest.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "ara/kinematics/robot_model.hpp"
+#include "ara/planning/collision.hpp"
+
+namespace ara::planning {
+
+struct JumpPlanParams {
+  double standoff = 0.02;          // m, along the target's normal, where the approach starts
+  int approach_steps = 10;         // IK poses along the approach
+  double resolution = 0.005;       // rad, largest joint step between checked states (dense check)
+  double time_budget_s = 1.0;      // for planning and smoothing together
+  double ik_budget_ms = 6.0;       // for the goal solutions (several distinct ones)
+  double max_velocity = 0.5;       // rad/s, every joint
+  double max_acceleration = 1.0;   // rad/s^2, every joint
+  double sample_period = 0.01;     // s, of the returned trajectory
+  bool smooth = true;              // shortcut and smooth (ours); the baseline does not
+  bool baseline = false;           // plain OMPL: its default resolution, one goal state, no smoothing
+  void validate() const;
+};
+
+struct TimedTrajectory {
+  std::vector<double> t;                     // s
+  std::vector<kinematics::JointVector> q;    // rad
+};
+
+struct JumpPlan {
+  bool ok = false;
+  std::string reason;                             // when not ok
+  std::vector<kinematics::JointVector> waypoints; // start ... stand-off, then the approach to contact
+  TimedTrajectory trajectory;
+  int goal_candidates = 0;                        // IK solutions of the stand-off that are valid with a valid approach
+  double planning_ms = 0.0;                       // everything: IK, planning, smoothing, re-check, timing
+  double length_rad = 0.0;                        // joint-space length of the waypoints
+  bool dense_valid = false;                       // every state 0.005 rad apart along the path is collision-free
+};
+
+/// Plans foot B (chain A to B) from `start` to land at `target` (T_base_footB, z = the target
+/// surface's outward normal). Never throws for unreachable or blocked targets (ok = false with the
+/// reason); throws InputError for non-finite input.
+JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& checker, const kinematics::JointVector& start,
+                   const Eigen::Isometry3d& target, const ContactAllowance& allow, const JumpPlanParams& params, std::uint64_t seed);
+
+/// True when every state at most `resolution` apart (max joint step) on the polyline is collision-free.
+bool dense_check(const CollisionChecker& checker, const std::vector<kinematics::JointVector>& path, const ContactAllowance& allow,
+                 double resolution);
+
+/// Rest-to-rest trapezoidal profile on each segment (all joints synchronised), within the limits.
+TimedTrajectory time_parameterise(const std::vector<kinematics::JointVector>& waypoints, double max_velocity, double max_acceleration,
+                                  double sample_period);
+
+}  // namespace ara::planning
