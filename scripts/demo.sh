@@ -21,4 +21,8 @@ for world in worlds/*.yaml; do
       --camera-config config/camera.yaml --viz "$out/${name}_${view}_decision.png"
   done
 done
+# An inch-worm jump in the paper's experiment: foot A on the floor slab, foot B onto the wall slab.
+echo "== two_slabs / jump from the floor slab to the wall slab" >&2
+"$ara" plan-jump --world worlds/two_slabs.yaml --standing-foot-pose 0.45 0 0 0 0 0 1 \
+  --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5
 echo "demo: wrote $(ls "$out" | wc -l) files to $out/"

@@ -27,6 +27,7 @@ void add_ik_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_fk_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_localize_verb(CLI::App& app, Output& out, std::function<void()>& run);  // after perceive (uses `eval`)
 void add_control_verb(CLI::App& app, Output& out, std::function<void()>& run);
+void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_world_verb(CLI::App& app, Output& out, std::function<void()>& run);
 
 /// Adds a `--NAME x y z qx qy qz qw` option that fills `values`.

@@ -99,5 +99,12 @@ expect magnet-lift 0 '"final_status":"untouched"' -- "$ara" --json control magne
 expect magnet-touch 0 '"final_status":"touched"' -- "$ara" --json control magnet --from untouched --to touched
 expect magnet-bad 2 "unknown magnet mode 'half'" -- "$ara" control magnet --from half --to touched
 
+# ara plan-jump: the paper's experiment, floor slab to the wall slab; an off-surface pose; unreachable.
+expect plan-jump 0 '"status":"ok"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect plan-jump-phases 0 '"phases":\["mobile","securing_standing"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect plan-jump-off 2 "not on any member" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0.3 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect plan-jump-unreachable 0 '"status":"failed"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.05 0 0 0 0 0 1 --target 0.8 -0.2 0.55 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect bench-jump 0 '"baseline"' -- "$ara" --json bench jump --count 4 --urdf "$src/models/ara.urdf"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
