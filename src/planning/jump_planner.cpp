@@ -26,6 +26,7 @@ void JumpPlanParams::validate() const {
   core::require_non_negative("jump.standoff", standoff);
   core::require_in_range("jump.approach_steps", approach_steps, 1, 1000);
   core::require_in_range("jump.resolution", resolution, 1e-4, 0.5);
+  core::require_in_range("jump.planning_resolution", planning_resolution, resolution, 0.5);
   core::require_positive("jump.time_budget_s", time_budget_s);
   core::require_positive("jump.ik_budget_ms", ik_budget_ms);
   core::require_positive("jump.max_velocity", max_velocity);
@@ -132,9 +133,10 @@ JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& 
     return JointVector(Eigen::Map<const JointVector>(v));
   };
   ss.setStateValidityChecker([&](const ob::State* s) { return !checker.check(to_q(s), in_air).collision; });
-  // Ours checks every 0.005 rad (max joint step ~ L2 step here, conservatively scaled); the
-  // baseline keeps OMPL's default (1 % of the space's extent, about 0.065 rad on this arm).
-  if (!p.baseline) space->setLongestValidSegmentFraction(p.resolution / space->getMaximumExtent());
+  // Ours plans with edges checked every planning_resolution and re-checks the result every
+  // `resolution` (0.005 rad) after smoothing, falling back to a fine-resolution plan if that fails;
+  // the baseline keeps OMPL's default (1 % of the space's extent, about 0.065 rad on this arm).
+  if (!p.baseline) space->setLongestValidSegmentFraction(p.planning_resolution / space->getMaximumExtent());
   ob::ScopedState<> s0(space);
   for (int k = 0; k < kinematics::kDof; ++k) s0[k] = start[k];
   ss.setStartState(s0);
@@ -156,6 +158,18 @@ JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& 
     return w;
   };
   std::vector<JointVector> waypoints = to_waypoints(raw);
+  bool in_air_valid = dense_check(checker, waypoints, in_air, p.resolution);
+  if (!p.baseline && !in_air_valid && p.planning_resolution > p.resolution) {
+    // The coarse edge checks missed a thin contact: plan again at the fine resolution.
+    space->setLongestValidSegmentFraction(p.resolution / space->getMaximumExtent());
+    ss.clear();
+    ss.setup();
+    if (ss.solve(std::max(0.01, p.time_budget_s - elapsed_s())) != ob::PlannerStatus::EXACT_SOLUTION)
+      return finish("RRT-Connect found no path within the time budget");
+    raw = ss.getSolutionPath();
+    waypoints = to_waypoints(raw);
+    in_air_valid = dense_check(checker, waypoints, in_air, p.resolution);
+  }
   if (p.smooth && !p.baseline) {
     og::PathGeometric simplified = raw;
     og::PathSimplifier simplifier(ss.getSpaceInformation());
@@ -164,13 +178,15 @@ JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& 
     simplifier.smoothBSpline(simplified, 3);
     const std::vector<JointVector> smooth = to_waypoints(simplified);
     // Keep the smoothed path only if it survives the dense re-check; else the raw one.
-    if (dense_check(checker, smooth, in_air, p.resolution)) waypoints = smooth;
+    if (dense_check(checker, smooth, in_air, p.resolution)) {
+      waypoints = smooth;
+      in_air_valid = true;
+    }
   }
   // Which goal did it reach: append that goal's approach.
   std::size_t best = 0;
   for (std::size_t i = 1; i < goals.size(); ++i)
     if ((goals[i] - waypoints.back()).norm() < (goals[best] - waypoints.back()).norm()) best = i;
-  const bool in_air_valid = dense_check(checker, waypoints, in_air, p.resolution);
   for (std::size_t k = 1; k < approaches[best].size(); ++k) waypoints.push_back(approaches[best][k]);
   plan.waypoints = waypoints;
   plan.dense_valid = in_air_valid;

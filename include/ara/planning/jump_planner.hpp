@@ -18,6 +18,7 @@ struct JumpPlanParams {
   double standoff = 0.02;          // m, along the target's normal, where the approach starts
   int approach_steps = 10;         // IK poses along the approach
   double resolution = 0.005;       // rad, largest joint step between checked states (dense check)
+  double planning_resolution = 0.02;  // rad, edge checks while planning; the result is re-checked at `resolution`
   double time_budget_s = 1.0;      // for planning and smoothing together
   double ik_budget_ms = 6.0;       // for the goal solutions (several distinct ones)
   double max_velocity = 0.5;       // rad/s, every joint
