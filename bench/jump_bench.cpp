@@ -11,13 +11,13 @@
 #include "render_bench.hpp"
 
 namespace ara::bench {
-namespace {
-using kinematics::JointVector;
-
 planning::Mesh mesh_of(const world::Member& m) {
   const world::MemberMesh mm = world::member_mesh(m);
   return {m.name, mm.vertices, mm.triangles};
 }
+
+namespace {
+using kinematics::JointVector;
 
 struct Query {
   std::string type;

@@ -5,6 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ara/planning/collision.hpp"
+#include "ara/world/world.hpp"
+
 namespace ara::bench {
 
 struct JumpBenchOptions {
@@ -12,6 +15,9 @@ struct JumpBenchOptions {
   std::uint64_t seed = 1;
   std::string urdf = "models/ara.urdf";
 };
+
+/// A world member as the planner's plain collision mesh (world frame; planning does not include world).
+planning::Mesh mesh_of(const world::Member& member);
 
 /// Feasible queries over four scene types (floor to a perpendicular wall, floor to a plate 7 cm
 /// lower, across a gap, wall to floor), each solved by ours and by the baseline.

@@ -7,6 +7,7 @@
 #include "ara/planning/jump_sequence.hpp"
 #include "ara/world/world.hpp"
 #include "cli.hpp"
+#include "jump_bench.hpp"
 
 namespace ara::app {
 
@@ -32,9 +33,9 @@ void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) 
       planning::ContactAllowance allow;
       const Eigen::Isometry3d T_base_world = T_world_base.inverse();
       for (const auto& m : w.members) {
-        world::MemberMesh mm = world::member_mesh(m);
-        for (auto& v : mm.vertices) v = T_base_world * v;
-        env.push_back({m.name, mm.vertices, mm.triangles});
+        planning::Mesh mesh = bench::mesh_of(m);
+        for (auto& v : mesh.vertices) v = T_base_world * v;
+        env.push_back(std::move(mesh));
         if (world::on_top_face(m, T_world_base.translation(), 2e-3)) allow.standing_surface = m.name;
         if (world::on_top_face(m, T_world_target.translation(), 2e-3)) allow.landing_surface = m.name;
       }

@@ -6,6 +6,7 @@
 #include "ara/core/error.hpp"
 #include "ara/planning/collision.hpp"
 #include "ara/world/builders.hpp"
+#include "jump_bench.hpp"
 
 using namespace ara;
 
@@ -53,10 +54,6 @@ std::vector<Obb> robot_boxes(const kinematics::JointVector& q, std::vector<int>&
   return out;
 }
 
-planning::Mesh mesh_of(const world::Member& m) {
-  const world::MemberMesh mm = world::member_mesh(m);
-  return planning::Mesh{m.name, mm.vertices, mm.triangles};
-}
 }  // namespace
 
 TEST(Collision, SelfCollisionAgreesWithAnExactBoxTest) {
@@ -87,7 +84,7 @@ TEST(Collision, EnvironmentAgreesWithAnExactBoxTestAndHonoursAllowedContacts) {
   // A plate (a box, so the exact test applies) hovering in the arm's workspace.
   const world::Member plate = world::plate("plate", Eigen::Translation3d(0.25, 0.05, 0.45) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()),
                                            0.3, 0.25, 0.02);
-  const planning::CollisionChecker checker(robot(), {mesh_of(plate)});
+  const planning::CollisionChecker checker(robot(), {bench::mesh_of(plate)});
   const Obb plate_box{plate.pose * Eigen::Translation3d(0, 0, -0.01), Eigen::Vector3d(0.15, 0.125, 0.01)};
   std::mt19937_64 rng(22);
   SCOPED_TRACE("seed 22");
@@ -112,7 +109,7 @@ TEST(Collision, EnvironmentAgreesWithAnExactBoxTestAndHonoursAllowedContacts) {
   // The standing foot resting on its surface: a contact only when it is not the allowed one.
   const world::Member floor = world::plate("floor", Eigen::Isometry3d::Identity(), 1.0, 1.0, 0.012);
   const world::Member sunk = world::plate("floor", Eigen::Translation3d(0, 0, 0.002) * Eigen::Isometry3d::Identity(), 1.0, 1.0, 0.012);
-  const planning::CollisionChecker on_floor(robot(), {mesh_of(sunk)});
+  const planning::CollisionChecker on_floor(robot(), {bench::mesh_of(sunk)});
   kinematics::JointVector q = robot().a_to_b.mid_range();
   const auto r = on_floor.check(q);
   ASSERT_TRUE(r.collision);

@@ -16,10 +16,6 @@ const kinematics::RobotModel& robot() {
   static const kinematics::RobotModel m = kinematics::load_robot_model(std::string(ARA_SOURCE_DIR) + "/models/ara.urdf");
   return m;
 }
-planning::Mesh mesh_of(const world::Member& m) {
-  const world::MemberMesh mm = world::member_mesh(m);
-  return {m.name, mm.vertices, mm.triangles};
-}
 }  // namespace
 
 TEST(JumpPlanner, FloorToWallLandsExactlyWithAValidTimedPath) {
@@ -27,7 +23,7 @@ TEST(JumpPlanner, FloorToWallLandsExactlyWithAValidTimedPath) {
   const world::Member floor = world::plate("floor", Eigen::Isometry3d::Identity(), 0.5, 0.5, 0.012);
   const world::Member wall = world::plate("target", Eigen::Translation3d(0.35, 0, 0.4) * Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitY()),
                                           0.8, 1.2, 0.012);
-  const planning::CollisionChecker checker(robot(), {mesh_of(floor), mesh_of(wall)});
+  const planning::CollisionChecker checker(robot(), {bench::mesh_of(floor), bench::mesh_of(wall)});
   // The landing pose 0.42 m up and 0.15 m to the side; the foot's yaw within the wall is the first
   // (in 15 deg steps) that the arm reaches, stand-off included.
   const kinematics::IkSolver ik(robot().a_to_b);
@@ -68,7 +64,7 @@ TEST(JumpPlanner, FloorToWallLandsExactlyWithAValidTimedPath) {
 
 TEST(JumpPlanner, UnreachableTargetsAreReportedNotThrown) {
   const world::Member floor = world::plate("floor", Eigen::Isometry3d::Identity(), 0.5, 0.5, 0.012);
-  const planning::CollisionChecker checker(robot(), {mesh_of(floor)});
+  const planning::CollisionChecker checker(robot(), {bench::mesh_of(floor)});
   JointVector conv;
   conv << -0.9, 0.0, -0.6, 0.5, 0.0, 0.0;
   const Eigen::Isometry3d far(Eigen::Translation3d(2.0, 0, 0));
