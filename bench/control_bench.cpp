@@ -25,15 +25,14 @@ nlohmann::json bench_control(std::uint64_t seed) {
   std::vector<double> ns;
   double t = 0;
   for (int batch = 0; batch < 50; ++batch) {
-    double v_l = 0, v_r = 0, work = 0;
+    double v_l = 0, v_r = 0;
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < 100; ++i, t += 0.01) {
       controller.step(odometry.pose(), t, 0.01, v_l, v_r);
       odometry.update(plant.ticks_left(), plant.ticks_right(), plant.gyro(), 0.01);
-      work += v_l;
     }
     const auto t1 = std::chrono::steady_clock::now();
-    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / 100.0 + 0.0 * work);
+    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / 100.0);
     for (int i = 0; i < 100; ++i) plant.step(v_l, v_r, 0.01);  // keep the sensors moving (not timed)
   }
   std::sort(ns.begin(), ns.end());

@@ -46,9 +46,7 @@ Query make_query(const std::string& type, std::mt19937_64& rng) {
     const double r = u(0.3, 0.55), a = u(-0.6, 0.6);
     q.target = Eigen::Translation3d(r * std::cos(a), r * std::sin(a), z) * Eigen::AngleAxisd(u(-std::numbers::pi, std::numbers::pi), Eigen::Vector3d::UnitZ());
     q.scene.push_back(world::plate("floor", Eigen::Isometry3d::Identity(), 0.4, 0.4, 0.012));  // ends 0.2 m out: a gap before the target
-    q.scene.push_back(world::plate("target", Eigen::Isometry3d(q.target.linear()) * Eigen::Isometry3d::Identity(), 0.01, 0.01, 0.01));
-    q.scene.back().pose = q.target;
-    q.scene.back().face.outline = world::rectangle({0, 0}, {0.36, 0.32});
+    q.scene.push_back(world::plate("target", q.target, 0.36, 0.32, 0.01));  // the landing plate, centred on the target
   }
   return q;
 }

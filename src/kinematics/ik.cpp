@@ -51,7 +51,7 @@ IkSolver::IkSolver(SerialChain chain, IkParams params)
   params_.validate();
 }
 
-bool IkSolver::descend(const Eigen::Isometry3d& target, JointVector& q, PoseError& error, int& iterations) const {
+void IkSolver::descend(const Eigen::Isometry3d& target, JointVector& q, PoseError& error, int& iterations) const {
   Jacobian J;
   Eigen::Isometry3d T = chain_.forward(q, J);
   Vector6 e = twist_error(target, T);
@@ -61,7 +61,7 @@ bool IkSolver::descend(const Eigen::Isometry3d& target, JointVector& q, PoseErro
     ++iterations;
     if (e.head<3>().norm() < params_.tolerance && e.tail<3>().norm() < params_.tolerance) {
       error = pose_error(target, T);
-      return true;
+      return;
     }
     const Eigen::Matrix<double, kDof, kDof> JtJ = J.transpose() * J;
     const JointVector g = J.transpose() * e;
@@ -99,7 +99,7 @@ bool IkSolver::descend(const Eigen::Isometry3d& target, JointVector& q, PoseErro
         if (cost - cost_new < 1e-14 * cost && cost_new > params_.tolerance * params_.tolerance) {
           cost = cost_new;
           error = pose_error(target, T);
-          return false;  // stalled away from the target (a limit or a local minimum)
+          return;  // stalled (a limit, a local minimum, or just inside the acceptance tolerance)
         }
         cost = cost_new;
         lambda = std::max(lambda / 5.0, 1e-9);
@@ -111,7 +111,6 @@ bool IkSolver::descend(const Eigen::Isometry3d& target, JointVector& q, PoseErro
     if (!improved) break;
   }
   error = pose_error(target, T);
-  return error.position < params_.tolerance && error.rotation < params_.tolerance;
 }
 
 IkResult IkSolver::solve(const Eigen::Isometry3d& target, const JointVector& seed) const {
@@ -129,7 +128,7 @@ IkResult IkSolver::solve(const Eigen::Isometry3d& target, const JointVector& see
       for (int i = 0; i < kDof; ++i) q[i] = lower_[i] + rng.uniform() * (upper_[i] - lower_[i]);
     }
     PoseError err;
-    const bool ok = descend(target, q, err, best.iterations);
+    descend(target, q, err, best.iterations);
     best.attempts = attempt + 1;
     const double cost = err.position + err.rotation;
     if (cost < best_cost) {
@@ -137,7 +136,7 @@ IkResult IkSolver::solve(const Eigen::Isometry3d& target, const JointVector& see
       best.q = q;
       best.error = err;
     }
-    (void)ok;  // an attempt that stalled just inside the acceptance tolerance still counts
+    // An attempt that stalled just inside the acceptance tolerance counts too.
     if (err.position < params_.accept_tolerance && err.rotation < params_.accept_tolerance && chain_.within_limits(q)) {
       best.status = IkStatus::ok;
       best.q = q;

@@ -48,8 +48,8 @@ class IkSolver {
   const IkParams& params() const { return params_; }
 
  private:
-  // One damped-least-squares descent from q; returns true when converged (q, error updated).
-  bool descend(const Eigen::Isometry3d& target, JointVector& q, PoseError& error, int& iterations) const;
+  // One damped-least-squares descent from q, until converged or stalled; updates q and error.
+  void descend(const Eigen::Isometry3d& target, JointVector& q, PoseError& error, int& iterations) const;
   SerialChain chain_;
   IkParams params_;
   JointVector lower_, upper_;
