@@ -152,14 +152,19 @@ IkResult IkSolver::solve(const Eigen::Isometry3d& target, const JointVector& see
   return best;
 }
 
-std::vector<JointVector> IkSolver::solve_all(const Eigen::Isometry3d& target, const JointVector& seed, double time_limit_ms) const {
+std::vector<JointVector> IkSolver::solve_all(const Eigen::Isometry3d& target, const JointVector& seed, double time_limit_ms,
+                                             int patience) const {
   if (!target.matrix().allFinite()) throw core::InputError("ik: the target pose is not finite");
   if (!seed.allFinite()) throw core::InputError("ik: the seed joint vector is not finite");
+  if (patience < 0) throw core::InputError(fmt::format("ik: solve_all patience {} is negative", patience));
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(time_limit_ms));
   Rng rng{params_.seed};
   std::vector<JointVector> found;
   JointVector q = seed.cwiseMax(lower_).cwiseMin(upper_);
+  int since_new = 0;  // restarts in a row without a new solution
   for (int attempt = 0; attempt < params_.max_attempts && (attempt == 0 || Clock::now() < deadline); ++attempt) {
+    if (patience > 0 && !found.empty() && since_new >= patience) break;
+    ++since_new;
     if (attempt > 0)
       for (int i = 0; i < kDof; ++i) q[i] = lower_[i] + rng.uniform() * (upper_[i] - lower_[i]);
     PoseError err;
@@ -169,7 +174,10 @@ std::vector<JointVector> IkSolver::solve_all(const Eigen::Isometry3d& target, co
         err.rotation >= params_.accept_tolerance || !chain_.within_limits(q))
       continue;
     const bool known = std::any_of(found.begin(), found.end(), [&](const JointVector& f) { return (f - q).norm() < 1e-3; });
-    if (!known) found.push_back(q);
+    if (!known) {
+      found.push_back(q);
+      since_new = 0;
+    }
   }
   std::sort(found.begin(), found.end(), [&](const JointVector& a, const JointVector& b) { return (a - seed).norm() < (b - seed).norm(); });
   return found;

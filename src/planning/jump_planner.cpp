@@ -29,6 +29,7 @@ void JumpPlanParams::validate() const {
   core::require_in_range("jump.planning_resolution", planning_resolution, resolution, 0.5);
   core::require_positive("jump.time_budget_s", time_budget_s);
   core::require_positive("jump.ik_budget_ms", ik_budget_ms);
+  core::require_in_range("jump.ik_patience", ik_patience, 1, 1000000);
   core::require_positive("jump.max_velocity", max_velocity);
   core::require_positive("jump.max_acceleration", max_acceleration);
   core::require_positive("jump.sample_period", sample_period);
@@ -98,7 +99,7 @@ JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& 
   kinematics::IkParams ikp;
   ikp.seed = seed;
   const kinematics::IkSolver ik(chain, ikp);
-  std::vector<JointVector> solutions = ik.solve_all(standoff, start, p.ik_budget_ms);
+  std::vector<JointVector> solutions = ik.solve_all(standoff, start, p.ik_budget_ms, p.ik_patience);
   if (p.baseline && solutions.size() > 1) solutions.resize(1);  // one IK goal, as a plain setup has
   std::vector<std::vector<JointVector>> approaches;
   std::vector<JointVector> goals;

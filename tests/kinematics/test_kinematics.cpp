@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <random>
 
@@ -145,6 +146,7 @@ TEST(Ik, NearestSolutionFirstAndAllDistinctSolutions) {
   const IkSolver solver(c);
   std::mt19937_64 rng(12);
   SCOPED_TRACE("seed 12");
+  int found_all = 0, found_quick = 0;
   for (int i = 0; i < 20; ++i) {
     const JointVector q = random_q(c, rng);
     const Eigen::Isometry3d target = c.forward(q);
@@ -154,6 +156,15 @@ TEST(Ik, NearestSolutionFirstAndAllDistinctSolutions) {
     EXPECT_LT((r.q - q).norm(), 1e-4);
     const auto all = solver.solve_all(target, q, 30.0);
     ASSERT_FALSE(all.empty());
+    // Stopping after 50 restarts without a new solution: the same restarts, cut short, so a subset
+    // (the nearest solution included); rare solutions may be missed, counted below.
+    const auto quick = solver.solve_all(target, q, 30.0, 50);
+    ASSERT_FALSE(quick.empty());
+    EXPECT_LT((quick.front() - q).norm(), 1e-3);
+    for (const auto& s : quick)
+      EXPECT_TRUE(std::any_of(all.begin(), all.end(), [&](const JointVector& a) { return (a - s).norm() < 1e-9; }));
+    found_all += static_cast<int>(all.size());
+    found_quick += static_cast<int>(quick.size());
     EXPECT_LT((all.front() - q).norm(), 1e-3);
     for (std::size_t a = 0; a < all.size(); ++a) {
       EXPECT_LT(pose_error(c.forward(all[a]), target).position, 1e-5);
@@ -163,6 +174,8 @@ TEST(Ik, NearestSolutionFirstAndAllDistinctSolutions) {
       }
     }
   }
+  EXPECT_GT(found_all, 20);  // some poses have several solutions
+  EXPECT_GE(found_quick, 0.9 * found_all) << found_quick << " of " << found_all;
 }
 
 TEST(Ik, UnreachableAndBadTargets) {

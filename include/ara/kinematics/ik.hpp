@@ -42,8 +42,11 @@ class IkSolver {
   /// then restarts. Throws InputError for a non-finite target or seed.
   IkResult solve(const Eigen::Isometry3d& target, const JointVector& seed) const;
   /// All distinct solutions found within `time_limit_ms` (joint vectors more than 1e-3 rad apart),
-  /// nearest to `seed` first.
-  std::vector<JointVector> solve_all(const Eigen::Isometry3d& target, const JointVector& seed, double time_limit_ms = 40.0) const;
+  /// nearest to `seed` first. With `patience` > 0 it stops earlier, once a solution is known and
+  /// `patience` restarts in a row found no new one (this arm has one or two solutions for most
+  /// poses, all found within the first few dozen restarts).
+  std::vector<JointVector> solve_all(const Eigen::Isometry3d& target, const JointVector& seed, double time_limit_ms = 40.0,
+                                     int patience = 0) const;
   const SerialChain& chain() const { return chain_; }
   const IkParams& params() const { return params_; }
 

@@ -29,15 +29,21 @@ struct CollisionReport {
   std::string first;  // "link_a / link_b" or "link / mesh" of the first collision found
 };
 
+/// Which foot is the base (standing) frame: foot A (the chain A to B, the jump) or foot B (the
+/// reversed chain, the follower's move). Joint vectors are in the robot's order either way.
+enum class BaseFoot { a, b };
+
 class CollisionChecker {
  public:
-  /// Robot boxes from the model; `environment` in the base frame. Links adjacent along the chain
-  /// (sharing a joint) are not checked against each other.
-  CollisionChecker(const kinematics::RobotModel& robot, std::vector<Mesh> environment);
+  /// Robot boxes from the model; `environment` in the base frame, the sole of foot `base`. Links
+  /// adjacent along the chain (sharing a joint) are not checked against each other. The standing
+  /// foot is `base`, the landing foot the other one (for ContactAllowance).
+  CollisionChecker(const kinematics::RobotModel& robot, std::vector<Mesh> environment, BaseFoot base = BaseFoot::a);
   ~CollisionChecker();
   CollisionChecker(const CollisionChecker&) = delete;
   CollisionChecker& operator=(const CollisionChecker&) = delete;
 
+  /// Exactly FCL's answer; bounding-sphere and bounding-box early-outs skip only pairs that are apart.
   CollisionReport check(const kinematics::JointVector& q, const ContactAllowance& allow = {}) const;
   std::size_t pairs_checked() const;
 

@@ -20,7 +20,8 @@ struct JumpPlanParams {
   double resolution = 0.005;       // rad, largest joint step between checked states (dense check)
   double planning_resolution = 0.02;  // rad, edge checks while planning; the result is re-checked at `resolution`
   double time_budget_s = 1.0;      // for planning and smoothing together
-  double ik_budget_ms = 6.0;       // for the goal solutions (several distinct ones)
+  double ik_budget_ms = 6.0;       // for the goal solutions (several distinct ones), at most
+  int ik_patience = 50;            // IK restarts in a row without a new goal solution before it stops early
   double max_velocity = 0.5;       // rad/s, every joint
   double max_acceleration = 1.0;   // rad/s^2, every joint
   double sample_period = 0.01;     // s, of the returned trajectory
