@@ -33,6 +33,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs aruco calib3d)
 find_package(fcl 0.7 REQUIRED)
 find_package(ompl 1.5 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Torch 1.13 REQUIRED)  # libtorch-dev (CPU): the inspection CNN
 
 include(cmake/ara_module.cmake)
 
@@ -43,6 +44,7 @@ add_subdirectory(src/kinematics)
 add_subdirectory(src/localization)
 add_subdirectory(src/control)
 add_subdirectory(src/planning)
+add_subdirectory(src/inspection)
 add_subdirectory(bench)
 add_subdirectory(apps/ara)
 

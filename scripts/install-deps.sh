@@ -17,6 +17,7 @@ packages=(
   liborocos-kdl-dev      # baseline inverse kinematics
   libfcl-dev             # collision checking for jump planning
   libompl-dev            # RRT-Connect for jump planning
+  libtorch-dev           # the inspection CNN (CPU)
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

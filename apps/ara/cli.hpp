@@ -29,6 +29,7 @@ void add_localize_verb(CLI::App& app, Output& out, std::function<void()>& run); 
 void add_control_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_world_verb(CLI::App& app, Output& out, std::function<void()>& run);
+void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run);  // after bench (adds `bench segment`)
 
 /// Adds a `--NAME x y z qx qy qz qw` option that fills `values`.
 CLI::Option* add_pose_option(CLI::App& app, const std::string& name, std::vector<double>& values,

@@ -1,6 +1,9 @@
 // `ara`: the command-line program, thin over the libraries. Exit codes: 0 success, 2 bad input or
 // usage, 1 internal failure.
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include <fmt/format.h>
@@ -35,6 +38,10 @@ Eigen::Isometry3d camera_pose(const world::World& world, const std::vector<doubl
 }  // namespace ara::app
 
 int main(int argc, char** argv) {
+  // libtorch's OpenMP pool (libgomp) busy-waits between parallel regions by default. With another
+  // process on one of two cores that turned a 21 ms inference into 570 ms (measured). The policy is
+  // read once, when libgomp loads, so ara runs itself again with it set (unless the user set it).
+  if (!std::getenv("OMP_WAIT_POLICY") && setenv("OMP_WAIT_POLICY", "PASSIVE", 1) == 0) execv("/proc/self/exe", argv);
   CLI::App app{"ara: autonomy framework of the ARA steel-bridge inspection robot"};
   app.set_version_flag("--version", std::string("ara ") + ara::core::kVersion);
   app.require_subcommand(1);
@@ -53,6 +60,7 @@ int main(int argc, char** argv) {
   ara::app::add_plan_jump_verb(app, out, run);
   ara::app::add_ik_verb(app, out, run);
   ara::app::add_bench_verb(app, out, run);
+  ara::app::add_inspection_verbs(app, out, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,47 @@
+#pragma once
+// A corrosion map of one member's surface: segmented images projected onto the surface with the
+// camera pose, merged by majority vote per cell.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "ara/core/camera.hpp"
+#include "ara/core/image.hpp"
+#include "ara/inspection/segnet.hpp"
+
+namespace ara::inspection {
+
+struct SurfaceGrid {
+  Eigen::Isometry3d T_world_surface = Eigen::Isometry3d::Identity();  // the surface is its z = 0 plane, z = outward normal
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // m, lower-left corner of the grid in surface coordinates
+  double cell = 0.004;  // m
+  int cols = 0, rows = 0;
+  /// Throws ParameterError naming the field.
+  void validate() const;
+  Eigen::Vector2d centre(int col, int row) const { return origin + cell * Eigen::Vector2d(col + 0.5, row + 0.5); }
+};
+
+class DefectMap {
+ public:
+  explicit DefectMap(const SurfaceGrid& grid);
+  /// Adds one segmented image taken from T_world_camera (optical frame). Every cell whose centre is
+  /// in front of the camera, on the camera's side of the surface and inside the image votes with
+  /// the mask pixel it projects to. `on_surface` (optional, the mask's size, > 0 = the pixel sees
+  /// this surface) excludes occluders and other members. Throws InputError on size mismatches.
+  void add(const Mask& defect, const core::CameraIntrinsics& intrinsics, const Eigen::Isometry3d& T_world_camera,
+           const Mask* on_surface = nullptr);
+  /// Per cell (row-major, row 0 at origin.y): -1 never seen, 0 healthy, 1 defect (majority of votes).
+  std::vector<std::int8_t> cells() const;
+  double seen_fraction() const;    // of all cells
+  double defect_fraction() const;  // of the seen cells
+  /// A picture: never seen dark, healthy light grey, defect rust red; row 0 at the top.
+  core::RgbImage image() const;
+  const SurfaceGrid& grid() const { return grid_; }
+
+ private:
+  SurfaceGrid grid_;
+  std::vector<std::uint16_t> defect_votes_, votes_;
+};
+
+}  // namespace ara::inspection
