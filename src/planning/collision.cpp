@@ -90,6 +90,8 @@ CollisionChecker::~CollisionChecker() = default;
 
 std::size_t CollisionChecker::pairs_checked() const { return impl_->self_pairs.size() + impl_->parts.size() * impl_->obstacles.size(); }
 
+BaseFoot CollisionChecker::base() const { return impl_->base; }
+
 CollisionReport CollisionChecker::check(const kinematics::JointVector& q, const ContactAllowance& allow) const {
   const Impl& im = *impl_;
   auto links = im.robot->link_poses(q);

@@ -84,7 +84,7 @@ JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& 
   const auto t_begin = std::chrono::steady_clock::now();
   auto elapsed_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count(); };
   JumpPlan plan;
-  const kinematics::SerialChain& chain = robot.a_to_b;
+  const kinematics::SerialChain& chain = chain_from(robot, checker.base());
   ContactAllowance in_air = allow;
   in_air.landing_surface.clear();  // the landing foot may touch its target only in the final approach
   auto finish = [&](const char* why) {
@@ -120,7 +120,7 @@ JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& 
   plan.goal_candidates = static_cast<int>(goals.size());
   if (goals.empty())
     return finish(solutions.empty() ? "unreachable: no IK solution for the stand-off above the target"
-                                    : "no collision-free stand-off with a straight approach to the target");
+                                    : "blocked: no collision-free stand-off with a straight approach to the target");
 
   // RRT-Connect in joint space.
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
@@ -151,7 +151,7 @@ JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& 
   ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
   ss.setup();
   const ob::PlannerStatus status = ss.solve(std::max(0.01, p.time_budget_s - elapsed_s()));
-  if (status != ob::PlannerStatus::EXACT_SOLUTION) return finish("RRT-Connect found no path within the time budget");
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) return finish("no path within the time budget (RRT-Connect)");
   og::PathGeometric raw = ss.getSolutionPath();
   auto to_waypoints = [&](const og::PathGeometric& path) {
     std::vector<JointVector> w;
@@ -166,7 +166,7 @@ JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& 
     ss.clear();
     ss.setup();
     if (ss.solve(std::max(0.01, p.time_budget_s - elapsed_s())) != ob::PlannerStatus::EXACT_SOLUTION)
-      return finish("RRT-Connect found no path within the time budget");
+      return finish("no path within the time budget (RRT-Connect)");
     raw = ss.getSolutionPath();
     waypoints = to_waypoints(raw);
     in_air_valid = dense_check(checker, waypoints, in_air, p.resolution);
@@ -188,6 +188,7 @@ JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& 
   std::size_t best = 0;
   for (std::size_t i = 1; i < goals.size(); ++i)
     if ((goals[i] - waypoints.back()).norm() < (goals[best] - waypoints.back()).norm()) best = i;
+  plan.standoff_index = waypoints.size() - 1;
   for (std::size_t k = 1; k < approaches[best].size(); ++k) waypoints.push_back(approaches[best][k]);
   plan.waypoints = waypoints;
   plan.dense_valid = in_air_valid;

@@ -33,6 +33,11 @@ struct CollisionReport {
 /// reversed chain, the follower's move). Joint vectors are in the robot's order either way.
 enum class BaseFoot { a, b };
 
+/// The chain from the base foot to the moving one: a_to_b with foot A standing, b_to_a with foot B.
+inline const kinematics::SerialChain& chain_from(const kinematics::RobotModel& robot, BaseFoot base) {
+  return base == BaseFoot::a ? robot.a_to_b : robot.b_to_a;
+}
+
 class CollisionChecker {
  public:
   /// Robot boxes from the model; `environment` in the base frame, the sole of foot `base`. Links
@@ -46,6 +51,7 @@ class CollisionChecker {
   /// Exactly FCL's answer; bounding-sphere and bounding-box early-outs skip only pairs that are apart.
   CollisionReport check(const kinematics::JointVector& q, const ContactAllowance& allow = {}) const;
   std::size_t pairs_checked() const;
+  BaseFoot base() const;
 
  private:
   struct Impl;

@@ -39,6 +39,7 @@ struct JumpPlan {
   bool ok = false;
   std::string reason;                             // when not ok
   std::vector<kinematics::JointVector> waypoints; // start ... stand-off, then the approach to contact
+  std::size_t standoff_index = 0;                 // waypoints[standoff_index] is the stand-off, where the approach begins
   TimedTrajectory trajectory;
   int goal_candidates = 0;                        // IK solutions of the stand-off that are valid with a valid approach
   double planning_ms = 0.0;                       // everything: IK, planning, smoothing, re-check, timing
@@ -46,7 +47,8 @@ struct JumpPlan {
   bool dense_valid = false;                       // every state 0.005 rad apart along the path is collision-free
 };
 
-/// Plans foot B (chain A to B) from `start` to land at `target` (T_base_footB, z = the target
+/// Plans the moving foot (the one that is not the checker's base: foot B on the chain A to B, or
+/// foot A on the reversed chain) from `start` to land at `target` (T_base_foot, z = the target
 /// surface's outward normal). Never throws for unreachable or blocked targets (ok = false with the
 /// reason); throws InputError for non-finite input.
 JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& checker, const kinematics::JointVector& start,

@@ -1,0 +1,73 @@
+#pragma once
+// Executing an inch-worm jump: JumpSequence driven by real planning results (the landing choice,
+// the follower's move) and by what the robot reports (magnets, motions, contact), which in
+// simulation comes from an injectable outcome model. Records every transition with the magnet
+// states, and every trajectory it commanded.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "ara/kinematics/robot_model.hpp"
+#include "ara/planning/collision.hpp"
+#include "ara/planning/jump_planner.hpp"
+#include "ara/planning/jump_sequence.hpp"
+#include "ara/planning/landing.hpp"
+
+namespace ara::planning {
+
+struct JumpExecutionParams {
+  LandingParams landing;
+  int max_retries = 2;  // re-plans after failures (JumpSequence)
+  /// P_conv: foot B lifted behind the robot (the paper's convenient pose), rad.
+  kinematics::JointVector convenient = (kinematics::JointVector() << -0.9, 0.0, -0.6, 0.5, 0.0, 0.0).finished();
+  /// T_footA_footB of the mobile configuration: both soles on one plane, foot B 0.30 m behind foot
+  /// A and turned half a turn (the arm folded over it). Foot B starts here; the follower (foot A)
+  /// ends at the same relative place, T_footB_footA = mobile^-1, whose footprint must lie on the
+  /// landing surface (a candidate whose follower cannot get there is rejected before the jump).
+  Eigen::Isometry3d mobile = Eigen::Translation3d(-0.30, 0, 0) * Eigen::AngleAxisd(3.141592653589793, Eigen::Vector3d::UnitZ());
+  double footprint_length = 0.28;  // m, along the foot's x: must lie on the surface (centre and corners)
+  double footprint_width = 0.24;   // m
+  void validate() const;
+};
+
+/// What the robot reports while the executor waits in `phase` (the `visit`-th time, from 0): the
+/// model returns `nominal` for success or a failure event (timeout, contact_not_confirmed, a
+/// magnet's sensors disagreeing). The default model always returns `nominal`.
+using OutcomeModel = std::function<JumpEvent(JumpPhase phase, int visit, JumpEvent nominal)>;
+
+struct PhaseRecord {
+  JumpPhase from, to;
+  JumpEvent event;
+  Magnet standing, landing;  // after the transition
+  bool same_surface = false;
+  int retries = 0;
+  std::string note;          // what the executor did or learnt (the candidate chosen, a plan's failure)
+};
+
+struct TrajectorySegment {
+  std::string name;       // to_convenient, to_target, approach, retreat, follower
+  BaseFoot base = BaseFoot::a;  // the standing foot of this motion (its frame is the base)
+  TimedTrajectory trajectory;
+};
+
+struct JumpExecution {
+  JumpState state;                          // final: done, aborted or holding (with the report), or mobile if it never started
+  std::vector<PhaseRecord> log;             // every transition, in order
+  std::vector<TrajectorySegment> segments;  // every motion commanded, in order
+  LandingChoice landing;                    // the last landing choice made
+  int landed = -1;                          // the candidate landed on (-1: none)
+  Eigen::Isometry3d follower_target = Eigen::Isometry3d::Identity();  // T_footB_footA where the follower ends
+  std::string report;                       // why it did not start, when it did not
+};
+
+/// Runs the jump from the mobile configuration (foot A standing at the origin of `environment`'s
+/// frame on `standing_surface`) to one of `candidates` (T_footA_footB, preference order), then
+/// the follower. Never throws for failures of the jump; InputError for bad input.
+JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vector<Mesh>& environment, const std::string& standing_surface,
+                           const std::vector<LandingCandidate>& candidates, const JumpExecutionParams& params,
+                           const OutcomeModel& outcomes = {}, std::uint64_t seed = 1);
+
+}  // namespace ara::planning

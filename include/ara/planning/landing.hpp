@@ -1,0 +1,66 @@
+#pragma once
+// Choosing where to land: several candidate landing poses (perception's footholds, in preference
+// order) are screened cheaply for reachability (IK of the landing pose and its stand-off, the landing
+// configuration collision-free) and planned in order; the first one planned is the choice. Every
+// candidate comes back with its status and, when rejected, the reason.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "ara/kinematics/robot_model.hpp"
+#include "ara/planning/collision.hpp"
+#include "ara/planning/jump_planner.hpp"
+
+namespace ara::planning {
+
+struct LandingCandidate {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // T_base_foot at contact, z = the surface's outward normal
+  std::string surface;  // the mesh it lies on: the landing foot may touch it in the final approach
+};
+
+enum class LandingStatus { chosen, rejected, not_tried };
+const char* to_string(LandingStatus status);
+
+struct LandingOutcome {
+  LandingStatus status = LandingStatus::not_tried;
+  std::string reason;  // why it was rejected ("unreachable: ...", "J2 beyond its limit ...", "blocked: ...", "no path ...")
+  double ms = 0.0;     // screening and planning it took
+};
+
+struct LandingChoice {
+  bool ok = false;
+  int chosen = -1;                       // index into the candidates, -1 when none
+  JumpPlan plan;                         // of the chosen candidate
+  std::vector<LandingOutcome> outcomes;  // one per candidate, in their order
+  std::string reason;                    // when none: "unreachable: ..." with every candidate's reason
+  double total_ms = 0.0;
+};
+
+struct LandingParams {
+  JumpPlanParams plan;          // for each candidate that passes the screen
+  double screen_ik_ms = 2.0;    // IK budget of each screening solve (landing pose, stand-off)
+  void validate() const;
+};
+
+/// The screen alone: an empty string when the candidate may be reachable, else the reason it is not
+/// (no IK solution within the joint limits, naming the joint beyond its limit when the pose is
+/// reachable without them; every landing configuration in collision). The landing foot is the one
+/// that is not the checker's base.
+std::string screen_landing(const kinematics::RobotModel& robot, const CollisionChecker& checker, const kinematics::JointVector& start,
+                           const LandingCandidate& candidate, const ContactAllowance& allow, const LandingParams& params);
+
+/// A further test of a planned candidate (e.g. that the follower can follow from there): an empty
+/// string accepts it, anything else is the reason it is rejected.
+using LandingAcceptance = std::function<std::string(std::size_t index, const JumpPlan& plan)>;
+
+/// Screens and plans the candidates in order (`allow.landing_surface` is taken from each candidate)
+/// until one is planned (and accepted, when `accept` is given); `skip` marks candidates not to try
+/// (rejected with the reason "excluded"). Throws InputError for an empty list or a non-finite pose.
+LandingChoice plan_landing(const kinematics::RobotModel& robot, const CollisionChecker& checker, const kinematics::JointVector& start,
+                           const std::vector<LandingCandidate>& candidates, const ContactAllowance& allow, const LandingParams& params,
+                           std::uint64_t seed, const LandingAcceptance& accept = {}, const std::vector<std::string>& skip = {});
+
+}  // namespace ara::planning

@@ -1,0 +1,224 @@
+#include "ara/planning/jump_executor.hpp"
+
+#include <algorithm>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "ara/core/error.hpp"
+#include "ara/core/validate.hpp"
+#include "ara/kinematics/ik.hpp"
+
+namespace ara::planning {
+
+using kinematics::JointVector;
+
+void JumpExecutionParams::validate() const {
+  landing.validate();
+  core::require_in_range("jump_execution.max_retries", max_retries, 0, 100);
+  if (!convenient.allFinite()) throw core::ParameterError("jump_execution.convenient is not finite");
+  if (!mobile.matrix().allFinite()) throw core::ParameterError("jump_execution.mobile is not finite");
+  core::require_positive("jump_execution.footprint_length", footprint_length);
+  core::require_positive("jump_execution.footprint_width", footprint_width);
+}
+
+namespace {
+// True when p lies on the mesh's surface (within tol of one of its triangles).
+bool on_surface(const Mesh& m, const Eigen::Vector3d& p, double tol) {
+  for (const auto& t : m.triangles) {
+    const Eigen::Vector3d a = m.vertices[t[0]], b = m.vertices[t[1]], c = m.vertices[t[2]];
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    if (n.norm() < 1e-12) continue;
+    const Eigen::Vector3d u = n.normalized();
+    if (std::abs(u.dot(p - a)) > tol) continue;
+    const Eigen::Vector3d q = p - u * u.dot(p - a);  // in the triangle's plane: inside all three edges?
+    const bool inside = (b - a).cross(q - a).dot(n) >= -tol * n.norm() && (c - b).cross(q - b).dot(n) >= -tol * n.norm() &&
+                        (a - c).cross(q - c).dot(n) >= -tol * n.norm();
+    if (inside) return true;
+  }
+  return false;
+}
+
+// The moving foot straight up from its surface by `height` along its own z (the surface normal),
+// IK seeded step by step; empty when IK fails, a joint jumps, or it collides (the foot may touch
+// the surface it leaves: allow.landing_surface).
+std::vector<JointVector> lift_off(const kinematics::SerialChain& chain, const CollisionChecker& checker, const JointVector& q,
+                                  const ContactAllowance& allow, const JumpPlanParams& p) {
+  const kinematics::IkSolver ik(chain);
+  const Eigen::Isometry3d sole = chain.forward(q);
+  std::vector<JointVector> path = {q};
+  for (int k = 1; k <= p.approach_steps; ++k) {
+    const kinematics::IkResult r = ik.solve(sole * Eigen::Translation3d(0, 0, p.standoff * k / p.approach_steps), path.back());
+    if (r.status != kinematics::IkStatus::ok || (r.q - path.back()).cwiseAbs().maxCoeff() > 0.2) return {};
+    path.push_back(r.q);
+  }
+  if (!dense_check(checker, path, allow, p.resolution)) return {};
+  return path;
+}
+
+std::vector<Mesh> in_frame(const std::vector<Mesh>& meshes, const Eigen::Isometry3d& T_new_old) {
+  std::vector<Mesh> out = meshes;
+  for (auto& m : out)
+    for (auto& v : m.vertices) v = T_new_old * v;
+  return out;
+}
+
+bool ik_reason(const std::string& r) { return r.rfind("unreachable", 0) == 0 || r.find("beyond its limit") != std::string::npos; }
+}  // namespace
+
+JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vector<Mesh>& environment, const std::string& standing_surface,
+                           const std::vector<LandingCandidate>& candidates, const JumpExecutionParams& p, const OutcomeModel& outcomes,
+                           std::uint64_t seed) {
+  p.validate();
+  auto mesh_index = [&](const std::string& name) {
+    const auto it = std::find_if(environment.begin(), environment.end(), [&](const Mesh& m) { return m.name == name; });
+    if (it == environment.end()) throw core::InputError(fmt::format("jump: no surface named '{}' in the environment", name));
+    return static_cast<std::size_t>(it - environment.begin());
+  };
+  mesh_index(standing_surface);
+  if (candidates.empty()) throw core::InputError("jump: no candidate landing poses");
+  for (const auto& c : candidates) mesh_index(c.surface);
+  const JumpPlanParams& pp = p.landing.plan;
+  const CollisionChecker checker_a(robot, environment, BaseFoot::a);
+  JumpExecution ex;
+
+  // The mobile configuration (foot B on the standing surface) and the predefined move to P_conv:
+  // foot B lifted straight off, then a straight joint move, both checked densely.
+  const kinematics::IkSolver ik_a(robot.a_to_b);
+  const kinematics::IkResult mobile = ik_a.solve(p.mobile, p.convenient);
+  if (mobile.status != kinematics::IkStatus::ok) {
+    ex.report = "no IK solution for the mobile configuration: " + mobile.reason;
+    return ex;
+  }
+  std::vector<JointVector> to_conv = lift_off(robot.a_to_b, checker_a, mobile.q, {standing_surface, standing_surface}, pp);
+  if (to_conv.empty() || !dense_check(checker_a, {to_conv.back(), p.convenient}, {standing_surface, ""}, pp.resolution)) {
+    ex.report = "the move from the mobile configuration to P_conv is blocked";
+    return ex;
+  }
+  to_conv.push_back(p.convenient);
+
+  // The follower's move for a planned landing: foot A lifted off the old surface, then planned in
+  // foot B's frame (reversed chain) to its mobile-configuration place on the landing surface.
+  std::map<std::size_t, std::pair<std::vector<JointVector>, Eigen::Isometry3d>> follower_of;
+  const LandingAcceptance follower = [&](std::size_t i, const JumpPlan& plan) -> std::string {
+    const std::string& surface = candidates[i].surface;
+    const std::vector<Mesh> env_b = in_frame(environment, candidates[i].pose.inverse());
+    const CollisionChecker checker_b(robot, env_b, BaseFoot::b);
+    const Mesh& surface_b = env_b[mesh_index(surface)];
+    const std::vector<JointVector> lift = lift_off(robot.b_to_a, checker_b, plan.waypoints.back(), {surface, standing_surface}, pp);
+    if (lift.empty()) return "the follower cannot lift off its surface";
+    const Eigen::Isometry3d place = p.mobile.inverse();  // T_footB_footA of the mobile configuration
+    for (const double sx : {-0.5, 0.0, 0.5})
+      for (const double sy : {-0.5, 0.0, 0.5})
+        if (!on_surface(surface_b, place * Eigen::Vector3d(sx * p.footprint_length, sy * p.footprint_width, 0), 1e-3))
+          return fmt::format("the follower's place ({:.2f}, {:.2f}) in the landing foot's frame is not on '{}'", place.translation().x(),
+                             place.translation().y(), surface);
+    const JumpPlan fp = plan_jump(robot, checker_b, lift.back(), place, {surface, surface}, pp, seed + 7 * i + 1);
+    if (!fp.ok) return "the follower cannot follow: " + fp.reason;
+    std::vector<JointVector> path = lift;
+    path.insert(path.end(), fp.waypoints.begin() + 1, fp.waypoints.end());
+    follower_of[i] = {path, place};
+    return {};
+  };
+
+  const OutcomeModel model = outcomes ? outcomes : OutcomeModel([](JumpPhase, int, JumpEvent nominal) { return nominal; });
+  std::map<JumpPhase, int> visits;
+  auto reported = [&](JumpPhase phase, JumpEvent nominal) { return model(phase, visits[phase]++, nominal); };
+  const JumpSequence sequence(p.max_retries);
+  JumpState& s = ex.state;
+  auto feed = [&](JumpEvent e, std::string note = {}) {
+    const JumpPhase from = s.phase;
+    if (!sequence.handle(s, e))
+      throw core::InputError(fmt::format("jump: the outcome model reported {} in phase {}, where it does not apply", to_string(e), to_string(from)));
+    ex.log.push_back({from, s.phase, e, s.standing, s.landing, s.same_surface, s.retries, std::move(note)});
+  };
+  auto segment = [&](const char* name, BaseFoot base, const std::vector<JointVector>& w) {
+    ex.segments.push_back({name, base, time_parameterise(w, pp.max_velocity, pp.max_acceleration, pp.sample_period)});
+  };
+
+  std::vector<std::string> excluded(candidates.size());
+  std::vector<JointVector> since_conv;  // what was executed since P_conv (a retreat goes back along it)
+  int plans = 0;
+  feed(JumpEvent::start);
+  while (!JumpSequence::terminal(s)) {
+    switch (s.phase) {
+      case JumpPhase::securing_standing:
+        feed(reported(s.phase, JumpEvent::standing_confirmed));
+        break;
+      case JumpPhase::to_convenient:
+        segment("to_convenient", BaseFoot::a, to_conv);
+        feed(reported(s.phase, JumpEvent::motion_done));
+        break;
+      case JumpPhase::planning: {
+        follower_of.clear();
+        ex.landing = plan_landing(robot, checker_a, p.convenient, candidates, {standing_surface, ""}, p.landing, seed + 1000 * plans++, follower,
+                                  excluded);
+        if (ex.landing.ok) {
+          ex.landed = ex.landing.chosen;
+          ex.follower_target = follower_of.at(ex.landed).second;
+          feed(JumpEvent::plan_ok, fmt::format("landing on candidate {} ({:.1f} ms)", ex.landed, ex.landing.total_ms));
+        } else {
+          const bool ik = std::all_of(ex.landing.outcomes.begin(), ex.landing.outcomes.end(), [](const LandingOutcome& o) { return ik_reason(o.reason); });
+          feed(ik ? JumpEvent::ik_failed : JumpEvent::plan_failed, ex.landing.reason);
+        }
+        break;
+      }
+      case JumpPhase::to_target: {
+        const auto& w = ex.landing.plan.waypoints;
+        const std::vector<JointVector> flight(w.begin(), w.begin() + static_cast<long>(ex.landing.plan.standoff_index) + 1);
+        segment("to_target", BaseFoot::a, flight);
+        since_conv = flight;
+        feed(reported(s.phase, JumpEvent::motion_done));
+        break;
+      }
+      case JumpPhase::approaching: {
+        const auto& w = ex.landing.plan.waypoints;
+        const std::vector<JointVector> approach(w.begin() + static_cast<long>(ex.landing.plan.standoff_index), w.end());
+        segment("approach", BaseFoot::a, approach);
+        since_conv.insert(since_conv.end(), approach.begin() + 1, approach.end());
+        feed(reported(s.phase, JumpEvent::motion_done));
+        break;
+      }
+      case JumpPhase::confirming_contact: {
+        const JumpEvent e = reported(s.phase, JumpEvent::contact_confirmed);
+        if (e == JumpEvent::contact_not_confirmed || e == JumpEvent::timeout) excluded[ex.landed] = "contact not confirmed there";
+        feed(e);
+        break;
+      }
+      case JumpPhase::securing_landing: {
+        const JumpEvent e = reported(s.phase, JumpEvent::landing_confirmed);
+        if (e == JumpEvent::timeout) excluded[ex.landed] = "the landing magnet did not confirm there";
+        feed(e);
+        break;
+      }
+      case JumpPhase::releasing_standing:
+        feed(reported(s.phase, JumpEvent::standing_confirmed));
+        break;
+      case JumpPhase::following:
+        segment("follower", BaseFoot::b, follower_of.at(ex.landed).first);
+        feed(reported(s.phase, JumpEvent::motion_done));
+        break;
+      case JumpPhase::securing_follower:
+        feed(reported(s.phase, JumpEvent::standing_confirmed));
+        break;
+      case JumpPhase::to_mobile:
+        feed(reported(s.phase, s.standing == Magnet::releasing ? JumpEvent::standing_confirmed : JumpEvent::landing_confirmed));
+        break;
+      case JumpPhase::retreating: {
+        std::vector<JointVector> back(since_conv.rbegin(), since_conv.rend());
+        segment("retreat", BaseFoot::a, back);
+        since_conv.clear();
+        ex.landed = -1;
+        feed(reported(s.phase, JumpEvent::motion_done));
+        break;
+      }
+      default:  // mobile and the terminal phases are not reached inside the loop
+        throw std::logic_error(fmt::format("jump executor: phase {} inside the loop", to_string(s.phase)));
+    }
+  }
+  return ex;
+}
+
+}  // namespace ara::planning

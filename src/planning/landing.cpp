@@ -1,0 +1,128 @@
+#include "ara/planning/landing.hpp"
+
+#include <chrono>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "ara/core/error.hpp"
+#include "ara/core/validate.hpp"
+#include "ara/kinematics/ik.hpp"
+
+namespace ara::planning {
+
+using kinematics::JointVector;
+
+const char* to_string(LandingStatus s) {
+  switch (s) {
+    case LandingStatus::chosen: return "chosen";
+    case LandingStatus::rejected: return "rejected";
+    case LandingStatus::not_tried: return "not_tried";
+  }
+  return "?";
+}
+
+void LandingParams::validate() const {
+  plan.validate();
+  core::require_positive("landing.screen_ik_ms", screen_ik_ms);
+}
+
+namespace {
+// The same chain with every joint free over a full turn: what the pose would need without the limits.
+kinematics::SerialChain without_limits(const kinematics::SerialChain& chain) {
+  std::vector<kinematics::Joint> joints = chain.joints();
+  for (auto& j : joints) j.lower = -std::numbers::pi, j.upper = std::numbers::pi;
+  return {chain.base(), chain.tip(), joints, chain.tip_origin()};
+}
+
+// Why `pose` has no IK solution within the limits: the joints beyond their limits in the solution
+// without limits that violates them least, or plainly unreachable.
+std::string why_unreachable(const kinematics::SerialChain& chain, const Eigen::Isometry3d& pose, const JointVector& seed, double budget_ms,
+                            int patience, const char* what) {
+  const kinematics::IkSolver free_ik(without_limits(chain));
+  const std::vector<JointVector> free = free_ik.solve_all(pose, seed, budget_ms, patience);
+  if (free.empty()) return fmt::format("unreachable: no IK solution for the {}", what);
+  const JointVector lo = chain.lower(), hi = chain.upper();
+  auto violation = [&](const JointVector& q) { return ((lo - q).cwiseMax(0) + (q - hi).cwiseMax(0)).sum(); };
+  const JointVector& q = *std::min_element(free.begin(), free.end(), [&](const auto& a, const auto& b) { return violation(a) < violation(b); });
+  std::string out;
+  for (int k = 0; k < kinematics::kDof; ++k)
+    if (q[k] < lo[k] || q[k] > hi[k])
+      out += fmt::format("{}J{} beyond its limit ({:.2f} rad, limits [{:.2f}, {:.2f}])", out.empty() ? "" : ", ", k + 1, q[k], lo[k], hi[k]);
+  return fmt::format("{} for the {}", out, what);
+}
+}  // namespace
+
+std::string screen_landing(const kinematics::RobotModel& robot, const CollisionChecker& checker, const JointVector& start,
+                           const LandingCandidate& c, const ContactAllowance& allow, const LandingParams& p) {
+  p.validate();
+  if (!c.pose.matrix().allFinite()) throw core::InputError("landing: a candidate pose is not finite");
+  if (!start.allFinite()) throw core::InputError("landing: the start joint vector is not finite");
+  const kinematics::SerialChain& chain = chain_from(robot, checker.base());
+  kinematics::IkParams ikp;
+  ikp.time_limit_ms = p.screen_ik_ms;
+  const kinematics::IkSolver ik(chain, ikp);
+  const std::vector<JointVector> landing = ik.solve_all(c.pose, start, p.screen_ik_ms, p.plan.ik_patience);
+  if (landing.empty()) return why_unreachable(chain, c.pose, start, p.screen_ik_ms, p.plan.ik_patience, "landing pose");
+  ContactAllowance at_contact = allow;
+  at_contact.landing_surface = c.surface;
+  CollisionReport first;
+  bool free = false;
+  for (const JointVector& q : landing) {
+    const CollisionReport r = checker.check(q, at_contact);
+    if (!r.collision) {
+      free = true;
+      break;
+    }
+    if (first.first.empty()) first = r;
+  }
+  if (!free) return "blocked: " + first.first + " at the landing pose";
+  const Eigen::Isometry3d standoff = c.pose * Eigen::Translation3d(0, 0, p.plan.standoff);
+  if (ik.solve(standoff, landing.front()).status != kinematics::IkStatus::ok)
+    return why_unreachable(chain, standoff, landing.front(), p.screen_ik_ms, p.plan.ik_patience, "stand-off");
+  return {};
+}
+
+LandingChoice plan_landing(const kinematics::RobotModel& robot, const CollisionChecker& checker, const JointVector& start,
+                           const std::vector<LandingCandidate>& candidates, const ContactAllowance& allow, const LandingParams& p,
+                           std::uint64_t seed, const LandingAcceptance& accept, const std::vector<std::string>& skip) {
+  p.validate();
+  if (candidates.empty()) throw core::InputError("landing: no candidate landing poses");
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (!candidates[i].pose.matrix().allFinite()) throw core::InputError(fmt::format("landing: candidate {} is not finite", i));
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
+  LandingChoice out;
+  out.outcomes.resize(candidates.size());
+  for (std::size_t i = 0; i < candidates.size() && !out.ok; ++i) {
+    const auto ti = Clock::now();
+    LandingOutcome& o = out.outcomes[i];
+    o.status = LandingStatus::rejected;
+    o.reason = i < skip.size() && !skip[i].empty() ? "excluded: " + skip[i] : screen_landing(robot, checker, start, candidates[i], allow, p);
+    if (o.reason.empty()) {
+      ContactAllowance a = allow;
+      a.landing_surface = candidates[i].surface;
+      JumpPlan plan = plan_jump(robot, checker, start, candidates[i].pose, a, p.plan, seed + i);
+      if (plan.ok && !plan.dense_valid) o.reason = "blocked: the planned path fails the dense re-check";
+      if (plan.ok && o.reason.empty() && accept) o.reason = accept(i, plan);
+      if (plan.ok && o.reason.empty()) {
+        o.status = LandingStatus::chosen;
+        out.ok = true;
+        out.chosen = static_cast<int>(i);
+        out.plan = std::move(plan);
+      } else if (!plan.ok) {
+        o.reason = plan.reason;
+      }
+    }
+    o.ms = ms_since(ti);
+  }
+  if (!out.ok) {
+    out.reason = "unreachable: no candidate can be landed on";
+    for (std::size_t i = 0; i < candidates.size(); ++i) out.reason += fmt::format("; {}: {}", i, out.outcomes[i].reason);
+  }
+  out.total_ms = ms_since(t0);
+  return out;
+}
+
+}  // namespace ara::planning

@@ -1,0 +1,171 @@
+// The jump executed end to end against simulated outcomes: nominal, retreat and re-plan, faults.
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "ara/core/error.hpp"
+#include "ara/kinematics/ik.hpp"
+#include "ara/planning/jump_executor.hpp"
+#include "ara/world/builders.hpp"
+#include "jump_bench.hpp"
+
+using namespace ara;
+using namespace ara::planning;
+using kinematics::JointVector;
+
+namespace {
+const kinematics::RobotModel& robot() {
+  static const kinematics::RobotModel m = kinematics::load_robot_model(std::string(ARA_SOURCE_DIR) + "/models/ara.urdf");
+  return m;
+}
+
+// Foot A on a floor plate (foot B's mobile place, 0.3 m behind, on it too), a landing plate beyond
+// a gap at the same height.
+std::vector<Mesh> scene() {
+  return {bench::mesh_of(world::plate("floor", Eigen::Isometry3d(Eigen::Translation3d(-0.15, 0, 0)), 0.7, 0.5, 0.012)),
+          bench::mesh_of(world::plate("target", Eigen::Isometry3d(Eigen::Translation3d(0.6, 0.1, 0)), 0.7, 0.8, 0.01))};
+}
+
+// Two landing poses on the target plate from which the follower can also reach its place (the
+// screen and the follower's plan decide that; the tests below check the geometry of the result).
+std::vector<LandingCandidate> candidates() {
+  auto at = [](double x, double y, int k) {
+    return LandingCandidate{Eigen::Translation3d(x, y, 0) * Eigen::AngleAxisd(k * std::numbers::pi / 12, Eigen::Vector3d::UnitZ()), "target"};
+  };
+  return {at(0.35, 0.1, 15), at(0.4, 0.1, 14)};
+}
+
+std::vector<JumpPhase> phases(const JumpExecution& ex) {
+  std::vector<JumpPhase> out;
+  for (const auto& r : ex.log) out.push_back(r.to);
+  return out;
+}
+
+void expect_safe_and_continuous(const JumpExecution& ex) {
+  for (const auto& r : ex.log) {
+    JumpState st;
+    st.standing = r.standing, st.landing = r.landing, st.same_surface = r.same_surface;
+    EXPECT_TRUE(JumpSequence::safe(st)) << to_string(r.from) << " -> " << to_string(r.to);
+  }
+  for (std::size_t i = 1; i < ex.segments.size(); ++i)
+    EXPECT_LT((ex.segments[i].trajectory.q.front() - ex.segments[i - 1].trajectory.q.back()).norm(), 1e-9)
+        << ex.segments[i - 1].name << " -> " << ex.segments[i].name;
+}
+}  // namespace
+
+TEST(JumpExecutor, NominalJumpLandsAndTheFollowerReachesTheMobileConfiguration) {
+  const auto cands = candidates();
+  const JumpExecution ex = execute_jump(robot(), scene(), "floor", cands, {}, {}, 3);
+  ASSERT_TRUE(ex.report.empty()) << ex.report;
+  ASSERT_EQ(ex.state.phase, JumpPhase::done) << ex.state.report << " / " << ex.landing.reason;
+  using P = JumpPhase;
+  const std::vector<P> expected = {P::securing_standing, P::to_convenient, P::planning, P::to_target, P::approaching,
+                                   P::confirming_contact, P::securing_landing, P::releasing_standing, P::following,
+                                   P::securing_follower, P::to_mobile, P::to_mobile, P::done};
+  EXPECT_EQ(phases(ex), expected);
+  expect_safe_and_continuous(ex);
+  EXPECT_EQ(ex.landed, 0);
+  ASSERT_EQ(ex.segments.size(), 4u);
+  EXPECT_EQ(ex.segments[0].name, "to_convenient");
+  EXPECT_EQ(ex.segments[3].name, "follower");
+  EXPECT_EQ(ex.segments[3].base, BaseFoot::b);
+  // Ground truth: foot B lands exactly on the candidate; foot A ends at its place, in the mobile
+  // configuration relative to foot B: both soles in one plane, 0.30 m apart.
+  const JointVector q_land = ex.segments[2].trajectory.q.back();
+  EXPECT_LT(kinematics::pose_error(robot().a_to_b.forward(q_land), cands[0].pose).position, 1e-5);
+  const JointVector q_end = ex.segments[3].trajectory.q.back();
+  EXPECT_LT(kinematics::pose_error(robot().b_to_a.forward(q_end), ex.follower_target).position, 1e-5);
+  EXPECT_LT(kinematics::pose_error(robot().b_to_a.forward(q_end), ex.follower_target).rotation, 1e-5);
+  EXPECT_NEAR(ex.follower_target.translation().z(), 0.0, 1e-12);
+  EXPECT_NEAR(ex.follower_target.translation().norm(), 0.30, 1e-9);
+  EXPECT_LT((ex.follower_target.linear().col(2) - Eigen::Vector3d::UnitZ()).norm(), 1e-9);
+  // Foot A's place in the standing frame: on the target plate (x >= 0.25 + half its length).
+  const Eigen::Isometry3d foot_a_new = cands[0].pose * ex.follower_target;
+  EXPECT_GT(foot_a_new.translation().x(), 0.25 + 0.14 - 1e-9);
+  // The magnets at the end: both untouched, on the new surface.
+  EXPECT_EQ(ex.log.back().standing, Magnet::untouched);
+  EXPECT_EQ(ex.log.back().landing, Magnet::untouched);
+}
+TEST(JumpExecutor, UnconfirmedContactRetreatsToConvAndLandsOnTheNextCandidate) {
+  const auto cands = candidates();
+  const OutcomeModel contact_fails_once = [](JumpPhase phase, int visit, JumpEvent nominal) {
+    return phase == JumpPhase::confirming_contact && visit == 0 ? JumpEvent::contact_not_confirmed : nominal;
+  };
+  const JumpExecution ex = execute_jump(robot(), scene(), "floor", cands, {}, contact_fails_once, 3);
+  ASSERT_EQ(ex.state.phase, JumpPhase::done) << ex.state.report;
+  expect_safe_and_continuous(ex);
+  EXPECT_EQ(ex.state.retries, 1);
+  EXPECT_EQ(ex.landed, 1);
+  EXPECT_EQ(ex.landing.outcomes[0].reason, "excluded: contact not confirmed there");
+  const auto ph = phases(ex);
+  ASSERT_NE(std::find(ph.begin(), ph.end(), JumpPhase::retreating), ph.end());
+  // The retreat goes back to P_conv, the second landing is exactly on candidate 1.
+  std::vector<std::string> names;
+  for (const auto& sgm : ex.segments) names.push_back(sgm.name);
+  const std::vector<std::string> expected = {"to_convenient", "to_target", "approach", "retreat", "to_target", "approach", "follower"};
+  EXPECT_EQ(names, expected);
+  EXPECT_LT((ex.segments[3].trajectory.q.back() - JumpExecutionParams{}.convenient).norm(), 1e-12);
+  EXPECT_LT(kinematics::pose_error(robot().a_to_b.forward(ex.segments[5].trajectory.q.back()), cands[1].pose).position, 1e-5);
+  // While the first contact failed, the standing foot stayed touched.
+  for (const auto& r : ex.log) {
+    if (r.to == JumpPhase::retreating) {
+      EXPECT_EQ(r.standing, Magnet::touched);
+    }
+  }
+}
+
+TEST(JumpExecutor, FaultsHoldOrAbortAndNeverReleaseAFootInTheAir) {
+  const auto cands = candidates();
+  // The landing magnet's sensors disagree while securing it: hold, the standing foot still touched.
+  const OutcomeModel disagree = [](JumpPhase phase, int, JumpEvent nominal) {
+    return phase == JumpPhase::securing_landing ? JumpEvent::landing_disagree : nominal;
+  };
+  const JumpExecution held = execute_jump(robot(), scene(), "floor", cands, {}, disagree, 3);
+  EXPECT_EQ(held.state.phase, JumpPhase::holding);
+  EXPECT_EQ(held.state.report, "landing magnet sensors disagree");
+  EXPECT_TRUE(held.state.fault);
+  EXPECT_EQ(held.log.back().standing, Magnet::touched);
+  expect_safe_and_continuous(held);
+  // The standing magnet never confirms: abort before anything moves.
+  const OutcomeModel no_standing = [](JumpPhase phase, int, JumpEvent nominal) {
+    return phase == JumpPhase::securing_standing ? JumpEvent::timeout : nominal;
+  };
+  const JumpExecution aborted = execute_jump(robot(), scene(), "floor", cands, {}, no_standing, 3);
+  EXPECT_EQ(aborted.state.phase, JumpPhase::aborted);
+  EXPECT_TRUE(aborted.segments.empty());
+  // The landing magnet times out every time: released while the standing foot holds, retreat,
+  // re-plan on the other candidate, then hold when the retries are spent.
+  const OutcomeModel landing_magnet_dead = [](JumpPhase phase, int, JumpEvent nominal) {
+    return phase == JumpPhase::securing_landing ? JumpEvent::timeout : nominal;
+  };
+  JumpExecutionParams p;
+  p.max_retries = 1;
+  const JumpExecution spent = execute_jump(robot(), scene(), "floor", cands, p, landing_magnet_dead, 3);
+  EXPECT_EQ(spent.state.phase, JumpPhase::holding);
+  EXPECT_EQ(spent.state.report, "landing magnet did not confirm touched");
+  for (const auto& r : spent.log) EXPECT_NE(r.standing, Magnet::releasing) << to_string(r.to);
+  expect_safe_and_continuous(spent);
+}
+
+TEST(JumpExecutor, NoReachableCandidateRetriesThenHolds) {
+  const std::vector<LandingCandidate> far = {{Eigen::Isometry3d(Eigen::Translation3d(0.6, 0.3, 0)), "target"}};
+  const JumpExecution ex = execute_jump(robot(), scene(), "floor", far, {}, {}, 3);
+  EXPECT_EQ(ex.state.phase, JumpPhase::holding);
+  EXPECT_EQ(ex.state.report, "no plan to the landing pose");
+  int ik_failures = 0;
+  for (const auto& r : ex.log) ik_failures += r.event == JumpEvent::ik_failed;
+  EXPECT_EQ(ik_failures, JumpExecutionParams{}.max_retries + 1);
+  EXPECT_EQ(ex.landing.outcomes[0].reason, "unreachable: no IK solution for the landing pose");
+}
+
+TEST(JumpExecutor, BadInputThrows) {
+  const auto cands = candidates();
+  EXPECT_THROW(execute_jump(robot(), scene(), "nowhere", cands, {}, {}, 1), core::InputError);
+  EXPECT_THROW(execute_jump(robot(), scene(), "floor", {{cands[0].pose, "nowhere"}}, {}, {}, 1), core::InputError);
+  EXPECT_THROW(execute_jump(robot(), scene(), "floor", {}, {}, {}, 1), core::InputError);
+  const OutcomeModel nonsense = [](JumpPhase, int, JumpEvent) { return JumpEvent::plan_ok; };
+  EXPECT_THROW(execute_jump(robot(), scene(), "floor", cands, {}, nonsense, 1), core::InputError);
+  JumpExecutionParams bad;
+  bad.max_retries = -1;
+  EXPECT_THROW(execute_jump(robot(), scene(), "floor", cands, bad, {}, 1), core::InputError);
+}
