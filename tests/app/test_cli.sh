@@ -104,6 +104,18 @@ expect plan-jump 0 '"status":"ok"' -- "$ara" --json plan-jump --world "$src/worl
 expect plan-jump-phases 0 '"phases":\["mobile","securing_standing"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-off 2 "not on any member" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0.3 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-unreachable 0 '"status":"failed"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.05 0 0 0 0 0 1 --target 0.8 -0.2 0.55 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+# Several targets: the unreachable first one is rejected with its reason, the second is landed on; the phases come from the executor.
+expect plan-jump-two 0 '"landed":1' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect plan-jump-reason 0 '"status":"rejected"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect plan-jump-follower 0 '"name":"follower"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect plan-jump-done 0 '"to_mobile","done"\]' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect plan-jump-none 0 '"final_phase":"holding"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.05 0 0 0 0 0 1 --target 0.8 -0.2 0.55 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect plan-jump-target-count 2 "7 numbers each" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 --urdf "$src/models/ara.urdf"
+expect plan-jump-target-off 2 "target 1 is not on any member" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --target 0.5 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect plan-jump-target-nan 2 "not finite" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 nan 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect plan-jump-viz 0 "jumped" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf" --viz "$tmp/jump.png"
+[ -s "$tmp/jump.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL plan-jump --viz wrote no image"; }
+expect plan-jump-viz-bad 2 "cannot write image" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf" --viz "$tmp/no/such/dir/jump.png"
 expect bench-jump 0 '"baseline"' -- "$ara" --json bench jump --count 4 --urdf "$src/models/ara.urdf"
 
 echo "cli: $passed passed, $failed failed"
