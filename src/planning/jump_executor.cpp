@@ -58,6 +58,14 @@ std::vector<JointVector> lift_off(const kinematics::SerialChain& chain, const Co
   return path;
 }
 
+// The foot's footprint (centre, corners and edge midpoints) at `sole` lies on the mesh's surface.
+bool footprint_on(const Mesh& m, const Eigen::Isometry3d& sole, double length, double width) {
+  for (const double sx : {-0.5, 0.0, 0.5})
+    for (const double sy : {-0.5, 0.0, 0.5})
+      if (!on_surface(m, sole * Eigen::Vector3d(sx * length, sy * width, 0), 1e-3)) return false;
+  return true;
+}
+
 std::vector<Mesh> in_frame(const std::vector<Mesh>& meshes, const Eigen::Isometry3d& T_new_old) {
   std::vector<Mesh> out = meshes;
   for (auto& m : out)
@@ -92,6 +100,11 @@ JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vecto
     ex.report = "no IK solution for the mobile configuration: " + mobile.reason;
     return ex;
   }
+  if (!footprint_on(environment[mesh_index(standing_surface)], p.mobile, p.footprint_length, p.footprint_width)) {
+    ex.report = fmt::format("foot B's place in the mobile configuration ({:.2f}, {:.2f}) is not on '{}'", p.mobile.translation().x(),
+                            p.mobile.translation().y(), standing_surface);
+    return ex;
+  }
   std::vector<JointVector> to_conv = lift_off(robot.a_to_b, checker_a, mobile.q, {standing_surface, standing_surface}, pp);
   if (to_conv.empty() || !dense_check(checker_a, {to_conv.back(), p.convenient}, {standing_surface, ""}, pp.resolution)) {
     ex.report = "the move from the mobile configuration to P_conv is blocked";
@@ -110,11 +123,9 @@ JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vecto
     const std::vector<JointVector> lift = lift_off(robot.b_to_a, checker_b, plan.waypoints.back(), {surface, standing_surface}, pp);
     if (lift.empty()) return "the follower cannot lift off its surface";
     const Eigen::Isometry3d place = p.mobile.inverse();  // T_footB_footA of the mobile configuration
-    for (const double sx : {-0.5, 0.0, 0.5})
-      for (const double sy : {-0.5, 0.0, 0.5})
-        if (!on_surface(surface_b, place * Eigen::Vector3d(sx * p.footprint_length, sy * p.footprint_width, 0), 1e-3))
-          return fmt::format("the follower's place ({:.2f}, {:.2f}) in the landing foot's frame is not on '{}'", place.translation().x(),
-                             place.translation().y(), surface);
+    if (!footprint_on(surface_b, place, p.footprint_length, p.footprint_width))
+      return fmt::format("the follower's place ({:.2f}, {:.2f}) in the landing foot's frame is not on '{}'", place.translation().x(),
+                         place.translation().y(), surface);
     const JumpPlan fp = plan_jump(robot, checker_b, lift.back(), place, {surface, surface}, pp, seed + 7 * i + 1);
     if (!fp.ok) return "the follower cannot follow: " + fp.reason;
     std::vector<JointVector> path = lift;

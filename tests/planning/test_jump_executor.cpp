@@ -169,3 +169,20 @@ TEST(JumpExecutor, BadInputThrows) {
   bad.max_retries = -1;
   EXPECT_THROW(execute_jump(robot(), scene(), "floor", cands, bad, {}, 1), core::InputError);
 }
+
+TEST(JumpExecutor, BothFeetMustHaveSteelUnderThem) {
+  const auto cands = candidates();
+  // A landing plate just big enough for foot B: the follower's place, 0.30 m away, is off it.
+  const Eigen::Vector3d c = cands[0].pose.translation();
+  const std::vector<Mesh> small_target = {scene()[0], bench::mesh_of(world::plate("target", Eigen::Isometry3d(Eigen::Translation3d(c)), 0.32, 0.32, 0.01))};
+  const JumpExecution ex = execute_jump(robot(), small_target, "floor", {cands[0]}, {}, {}, 3);
+  EXPECT_EQ(ex.state.phase, JumpPhase::holding);
+  EXPECT_EQ(ex.landing.outcomes[0].reason, "the follower's place (-0.30, -0.00) in the landing foot's frame is not on 'target'");
+  EXPECT_TRUE(ex.segments.size() == 1 && ex.segments[0].name == "to_convenient");  // it never left P_conv
+  // A floor just big enough for foot A: foot B's mobile place is off it, the jump does not start.
+  const std::vector<Mesh> small_floor = {bench::mesh_of(world::plate("floor", Eigen::Isometry3d::Identity(), 0.3, 0.3, 0.012)), scene()[1]};
+  const JumpExecution none = execute_jump(robot(), small_floor, "floor", cands, {}, {}, 3);
+  EXPECT_EQ(none.report, "foot B's place in the mobile configuration (-0.30, 0.00) is not on 'floor'");
+  EXPECT_EQ(none.state.phase, JumpPhase::mobile);
+  EXPECT_TRUE(none.log.empty());
+}
