@@ -74,6 +74,8 @@ inspection::SegSample render_seg_sample(std::mt19937_64& rng, const std::string&
   if (u(0, 1) < 0.3) holes = world::bolt_pattern({u(-0.1, 0.1), u(-0.1, 0.1)}, 2 + static_cast<int>(u(0, 3)), 2 + static_cast<int>(u(0, 3)), u(0.06, 0.1), u(0.018, 0.026));
   w.members.push_back(world::plate("plate", Eigen::AngleAxisd(u(-kPi, kPi), Eigen::Vector3d::UnitZ()) * Eigen::Isometry3d::Identity(), 3.0, 3.0, 0.012,
                                    holes, random_corrosion(rng, 0.08)));
+  if (holes.empty() && u(0, 1) < 0.35)  // an ArUco decal (the robot localizes with them): not corrosion
+    w.markers.push_back(world::Marker{static_cast<int>(u(0, 50)), "DICT_4X4_50", "plate", {u(-0.15, 0.15), u(-0.15, 0.15)}, u(0.05, 0.1), u(-kPi, kPi)});
   if (u(0, 1) < 0.4) {
     // A second member across the view: a plate standing on the first (a web or a wall).
     const double a = u(-kPi, kPi), off = u(0.05, 0.35);
@@ -171,7 +173,7 @@ nlohmann::json defect_maps(const world::World& w, const inspection::Segmenter& m
         const world::RgbdFrame f = camera.render(T_world_camera, frame_seed++);
         inspection::Mask on(K.width, K.height);
         for (std::size_t i = 0; i < on.data.size(); ++i) on.data[i] = (f.label[i] & 0x7FFF) == mi + 1 ? 255 : 0;
-        map.add(model.segment(f.rgb), K, T_world_camera, &on);
+        map.add(o.oracle ? defect_mask(f, K.width, K.height) : model.segment(f.rgb), K, T_world_camera, &on);
         ++views;
       }
     // Against the truth on the seen cells on the face.
@@ -182,17 +184,26 @@ nlohmann::json defect_maps(const world::World& w, const inspection::Segmenter& m
     for (int r = 0; r < g.rows; ++r)
       for (int col = 0; col < g.cols; ++col) {
         const std::size_t i = static_cast<std::size_t>(r) * g.cols + col;
+        // The truth of a cell: the majority of the texture's texels in it (sampled at their centres);
+        // a tie is not scored (with cells of two texels, their centres sit on texel corners).
         const Eigen::Vector2d xy = g.centre(col, r);
-        const bool face = raster.contains(xy), defect = face && truth.defect_at(xy);
+        int in = 0, rust = 0;
+        const int n = std::max(1, static_cast<int>(std::lround(g.cell / world::kFaceTexel)));
+        for (int a = 0; a < n; ++a)
+          for (int b = 0; b < n; ++b) {
+            const Eigen::Vector2d t = g.origin + g.cell * Eigen::Vector2d(col + (a + 0.5) / n, r + (b + 0.5) / n);
+            in += raster.contains(t), rust += raster.contains(t) && truth.defect_at(t);
+          }
+        const bool face = raster.contains(xy), defect = 2 * rust > in;
         std::uint8_t* px = truth_png.px(col, g.rows - 1 - r);
         px[0] = defect ? 170 : face ? 200 : 40, px[1] = defect ? 60 : face ? 200 : 40, px[2] = defect ? 20 : face ? 205 : 48;
         if (!face) continue;
         ++on_face;
         if (cells[i] < 0) continue;
         ++seen;
-        counts.add(cells[i] == 1, defect);
+        if (2 * rust != in) counts.add(cells[i] == 1, defect);
       }
-    const double estimated = seen ? static_cast<double>(counts.tp + counts.fp) / seen : 0.0;
+    const double estimated = map.defect_fraction();
     if (!o.out_dir.empty()) {
       const std::string stem = (std::filesystem::path(o.out_dir) / m.name).string();
       std::filesystem::create_directories(std::filesystem::path(stem).parent_path());

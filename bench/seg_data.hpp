@@ -23,7 +23,7 @@ struct SegDataOptions {
 };
 
 /// One rendered view of a random corroded scene (a plate, sometimes a second member across it,
-/// sometimes bolt holes), from 0.3-0.9 m at up to 55 deg off the normal, under a random lighting
+/// bolt holes or an ArUco decal), from 0.3-0.9 m at up to 55 deg off the normal, under a random lighting
 /// (gain, white balance, gamma, head-lamp fall-off); the mask is the renderer's exact label.
 inspection::SegSample render_seg_sample(std::mt19937_64& rng, const std::string& name);
 
@@ -39,11 +39,12 @@ struct SegBenchOptions {
 nlohmann::json bench_segment(const SegBenchOptions& options);
 
 struct DefectMapOptions {
-  double cell = 0.004;      // m
+  double cell = 0.002;      // m (the world's texel; the image's pixel is 1.6 mm at 0.45 m)
   double distance = 0.45;   // m, camera above the surface
   double overlap = 0.2;     // of the image footprint between neighbouring views
   std::uint64_t seed = 1;   // camera noise
   std::string out_dir;      // PNGs of each member's map and truth when not empty
+  bool oracle = false;      // map the renderer's true masks instead of the CNN's (the projection's own error)
 };
 /// Views over every corroded or not member's top face (a lawnmower of views at `distance`, looking
 /// along the normal), segmented and merged into a map per member; per member: the map's IoU and

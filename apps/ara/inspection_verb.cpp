@@ -177,6 +177,7 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
   map->add_option("--cell", m->o.cell, "map cell (m)")->capture_default_str()->check(CLI::Range(0.001, 0.1));
   map->add_option("--distance", m->o.distance, "camera distance from the surface (m)")->capture_default_str()->check(CLI::Range(0.2, 2.0));
   map->add_option("--seed", m->o.seed, "camera noise seed")->capture_default_str();
+  map->add_flag("--oracle", m->o.oracle, "map the renderer's true masks (the projection's error alone)");
   add_threads_option(*map, m->threads);
   map->callback([m, &out, &run] {
     run = [m, &out] {
