@@ -21,8 +21,9 @@ for world in worlds/*.yaml; do
       --camera-config config/camera.yaml --viz "$out/${name}_${view}_decision.png"
   done
 done
-# An inch-worm jump in the paper's experiment: foot A on the floor slab, foot B onto the wall slab.
+# An inch-worm jump in the paper's experiment: foot A on the floor slab, foot B onto the wall slab
+# (the first candidate is out of reach and rejected), then foot A follows onto the wall.
 echo "== two_slabs / jump from the floor slab to the wall slab" >&2
 "$ara" plan-jump --world worlds/two_slabs.yaml --standing-foot-pose 0.45 0 0 0 0 0 1 \
-  --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5
+  --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --viz "$out/two_slabs_jump.png"
 echo "demo: wrote $(ls "$out" | wc -l) files to $out/"

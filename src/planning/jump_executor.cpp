@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
