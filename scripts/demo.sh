@@ -26,4 +26,11 @@ done
 echo "== two_slabs / jump from the floor slab to the wall slab" >&2
 "$ara" plan-jump --world worlds/two_slabs.yaml --standing-foot-pose 0.45 0 0 0 0 0 1 \
   --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --viz "$out/two_slabs_jump.png"
+# Visual inspection with the shipped CNN (models/segnet.pt): the robot's view of the floor slab
+# segmented, and a corrosion map of every member of each world against its true corrosion.
+echo "== inspection: segmenting the robot's view, defect maps per member" >&2
+"$ara" segment "$out/two_slabs_robot_floor.png" --out "$out/segmented" --overlay
+for world in worlds/*.yaml; do
+  "$ara" defect-map --world "$world" --out "$out/defect_maps/$(basename "$world" .yaml)"
+done
 echo "demo: wrote $(ls "$out" | wc -l) files to $out/"

@@ -8,3 +8,4 @@ build_dir="${ARA_BUILD_DIR:-build}"
 echo "benchmark smoke run (not a measurement):"
 "$build_dir/bin/ara" --json bench render --frames 3 --members 10
 "$build_dir/bin/ara" --json bench perception --frames 2 --repeats 1
+"$build_dir/bin/ara" --json bench segment --frames 3

@@ -119,5 +119,27 @@ expect plan-jump-viz 0 "jumped" -- "$ara" plan-jump --world "$src/worlds/two_sla
 expect plan-jump-viz-bad 2 "cannot write image" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf" --viz "$tmp/no/such/dir/jump.png"
 expect bench-jump 0 '"baseline"' -- "$ara" --json bench jump --count 4 --urdf "$src/models/ara.urdf"
 
+# Inspection: synthetic data, training (and resuming), scoring, inference, defect maps, bad input.
+model="$src/models/segnet.pt"
+expect seg-data 0 '"images":4' -- "$ara" --json make-seg-data --out "$tmp/seg" --count 4 --seed 5
+[ -s "$tmp/seg/images/s5_00000.png" ] && [ -s "$tmp/seg/masks/s5_00003.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL make-seg-data wrote no pairs"; }
+expect train 0 '"best_epoch":1' -- "$ara" --json train --data "$tmp/seg" --epochs 1 --width 2 --crop 64 64 --batch 2 --out "$tmp/m.pt" --threads 1
+expect train-resume 0 '"epoch":2' -- "$ara" --json train --data "$tmp/seg" --epochs 1 --width 2 --crop 64 64 --batch 2 --out "$tmp/m2.pt" --resume "$tmp/m.pt.ckpt" --threads 1
+expect train-resume-other-seed 2 "another seed or data set" -- "$ara" train --data "$tmp/seg" --epochs 1 --width 2 --out "$tmp/m3.pt" --resume "$tmp/m.pt.ckpt" --seed 9 --threads 1
+expect train-bad-lr 2 "learning_rate" -- "$ara" train --data "$tmp/seg" --epochs 1 --lr -1 --out "$tmp/m3.pt"
+expect eval-seg 0 '"images":4' -- "$ara" --json eval-seg --model "$tmp/m.pt" --data "$tmp/seg" --threads 1
+expect eval-seg-shipped 0 '"iou":0.9' -- "$ara" --json eval-seg --model "$model" --data "$tmp/seg" --threads 1
+expect segment 0 '"defect_fraction":' -- "$ara" --json segment "$tmp/seg/images/s5_00001.png" --model "$model" --out "$tmp/segout" --overlay --threads 1
+[ -s "$tmp/segout/s5_00001_mask.png" ] && [ -s "$tmp/segout/s5_00001_overlay.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL segment wrote no mask/overlay"; }
+printf 'not a model\n' > "$tmp/bad.pt"
+expect segment-bad-model 2 "not a model file" -- "$ara" segment "$tmp/seg/images/s5_00001.png" --model "$tmp/bad.pt" --out "$tmp/segout"
+expect segment-no-model 2 "no such model file" -- "$ara" segment "$tmp/seg/images/s5_00001.png" --model "$tmp/none.pt" --out "$tmp/segout"
+expect segment-no-image 2 "unreadable image" -- "$ara" segment "$tmp/none.png" --model "$model" --out "$tmp/segout"
+rm "$tmp/seg/masks/s5_00002.png"
+expect eval-seg-missing-mask 2 "image without a mask" -- "$ara" eval-seg --model "$model" --data "$tmp/seg"
+expect defect-map 0 '"true_fraction":0.25' -- "$ara" --json defect-map --world "$src/worlds/two_slabs.yaml" --model "$model" --out "$tmp/maps" --threads 1
+[ -s "$tmp/maps/floor_slab_map.png" ] && [ -s "$tmp/maps/wall_slab_truth.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL defect-map wrote no maps"; }
+expect bench-segment 0 '"threads":1' -- "$ara" --json bench segment --model "$model" --frames 2 --threads 1
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

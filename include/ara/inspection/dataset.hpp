@@ -27,7 +27,7 @@ std::vector<std::string> list_seg_dataset(const std::string& dir);
 void write_seg_sample(const std::string& dir, const SegSample& sample);
 /// Writes a mask as an 8-bit PNG (0/255).
 void write_mask_png(const std::string& path, const Mask& mask);
-/// The image with defects tinted red (for --overlay).
+/// The image with defect pixels tinted magenta, a colour that rust and steel do not have (for --overlay).
 core::RgbImage overlay(const core::RgbImage& image, const Mask& mask);
 
 struct AugmentParams {
