@@ -176,10 +176,16 @@ nlohmann::json defect_maps(const world::World& w, const inspection::Segmenter& m
         map.add(o.oracle ? defect_mask(f, K.width, K.height) : model.segment(f.rgb), K, T_world_camera, &on);
         ++views;
       }
-    // Against the truth on the seen cells on the face.
+    // Against the truth on the seen cells on the face; steel under an ArUco decal is not visible
+    // (the decal with its quiet zone spans at most 0.67 of its marker size each side of its centre).
+    auto under_decal = [&](const Eigen::Vector2d& xy) {
+      for (const world::Marker& mk : w.markers)
+        if (mk.member == m.name && (Eigen::Rotation2Dd(-mk.yaw) * (xy - mk.xy)).cwiseAbs().maxCoeff() < 0.7 * mk.size) return true;
+      return false;
+    };
     const std::vector<std::int8_t> cells = map.cells();
     inspection::SegCounts counts;
-    std::size_t on_face = 0, seen = 0;
+    std::size_t on_face = 0, seen = 0, seen_rust = 0;
     core::RgbImage truth_png(g.cols, g.rows);
     for (int r = 0; r < g.rows; ++r)
       for (int col = 0; col < g.cols; ++col) {
@@ -194,16 +200,19 @@ nlohmann::json defect_maps(const world::World& w, const inspection::Segmenter& m
             const Eigen::Vector2d t = g.origin + g.cell * Eigen::Vector2d(col + (a + 0.5) / n, r + (b + 0.5) / n);
             in += raster.contains(t), rust += raster.contains(t) && truth.defect_at(t);
           }
-        const bool face = raster.contains(xy), defect = 2 * rust > in;
+        const bool face = raster.contains(xy) && !under_decal(xy), defect = 2 * rust > in;
         std::uint8_t* px = truth_png.px(col, g.rows - 1 - r);
         px[0] = defect ? 170 : face ? 200 : 40, px[1] = defect ? 60 : face ? 200 : 40, px[2] = defect ? 20 : face ? 205 : 48;
         if (!face) continue;
         ++on_face;
         if (cells[i] < 0) continue;
         ++seen;
-        if (2 * rust != in) counts.add(cells[i] == 1, defect);
+        if (2 * rust == in) continue;
+        counts.add(cells[i] == 1, defect);
+        seen_rust += defect;
       }
-    const double estimated = map.defect_fraction();
+    const std::size_t scored = counts.tp + counts.fp + counts.fn + counts.tn;
+    const double estimated = scored ? static_cast<double>(counts.tp + counts.fp) / scored : 0.0;  // on the scored cells
     if (!o.out_dir.empty()) {
       const std::string stem = (std::filesystem::path(o.out_dir) / m.name).string();
       std::filesystem::create_directories(std::filesystem::path(stem).parent_path());
@@ -213,9 +222,10 @@ nlohmann::json defect_maps(const world::World& w, const inspection::Segmenter& m
     members.push_back({{"member", m.name},
                        {"views", views},
                        {"seen_fraction", on_face ? static_cast<double>(seen) / on_face : 0.0},
-                       {"iou", counts.iou()},
-                       {"accuracy", seen ? static_cast<double>(counts.tp + counts.tn) / seen : 0.0},
+                       {"iou", scored ? nlohmann::json(counts.iou()) : nlohmann::json()},  // null: nothing seen
+                       {"accuracy", scored ? nlohmann::json(static_cast<double>(counts.tp + counts.tn) / scored) : nlohmann::json()},
                        {"estimated_fraction", estimated},
+                       {"true_fraction_seen", scored ? static_cast<double>(seen_rust) / scored : 0.0},
                        {"true_fraction", truth.corroded_fraction()}});
   }
   return {{"members", members}, {"cell_m", o.cell}, {"distance_m", o.distance}};

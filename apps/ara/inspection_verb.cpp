@@ -186,9 +186,10 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
       const nlohmann::json r = bench::defect_maps(world::load_world(m->world), model, m->o);
       std::string human;
       for (const auto& x : r["members"])
-        human += fmt::format("{}: {} views, seen {:.0f} %, map IoU {:.3f}, corroded {:.1f} % (true {:.1f} %)\n", x["member"].get<std::string>(),
-                             x["views"].get<int>(), 100 * x["seen_fraction"].get<double>(), x["iou"].get<double>(),
-                             100 * x["estimated_fraction"].get<double>(), 100 * x["true_fraction"].get<double>());
+        human += fmt::format("{}: {} views, seen {:.0f} %, map IoU {}, corroded {:.1f} % of the seen part (true {:.1f} % there, {:.1f} % of the face)\n",
+                             x["member"].get<std::string>(), x["views"].get<int>(), 100 * x["seen_fraction"].get<double>(),
+                             x["iou"].is_null() ? "-" : fmt::format("{:.3f}", x["iou"].get<double>()), 100 * x["estimated_fraction"].get<double>(),
+                             100 * x["true_fraction_seen"].get<double>(), 100 * x["true_fraction"].get<double>());
       out.emit(r, human);
     };
   });

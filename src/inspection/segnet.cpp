@@ -1,3 +1,5 @@
+#include <malloc.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <thread>
@@ -165,6 +167,12 @@ std::size_t Segmenter::parameter_count() const {
 int set_inference_threads(int threads) {
   const int n = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   torch::set_num_threads(n);
+  // An inference allocates and frees about 80 MB of activations. glibc serves blocks that large with
+  // fresh mmaps, so every inference page-faulted all of it in again: 88 ms instead of 30 (measured,
+  // 320x240, one thread). Keep such blocks in the heap instead.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  at::globalContext().setFlushDenormal(true);  // denormals are slow and change no decision
   return torch::get_num_threads();
 }
 
