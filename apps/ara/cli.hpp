@@ -29,7 +29,12 @@ void add_localize_verb(CLI::App& app, Output& out, std::function<void()>& run); 
 void add_control_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_world_verb(CLI::App& app, Output& out, std::function<void()>& run);
-void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run);  // after bench (adds `bench segment`)
+void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run);  // after `bench` (adds `bench segment`)
+/// The verbs that ara-inspection runs (besides `bench segment`).
+const std::vector<std::string>& inspection_verbs();
+
+/// The programs' main: global flags, the verbs `add_verbs` registers, parsing and exit codes.
+int run_program(int argc, char** argv, const std::function<void(CLI::App&, Output&, std::function<void()>&)>& add_verbs);
 
 /// Adds a `--NAME x y z qx qy qz qw` option that fills `values`.
 CLI::Option* add_pose_option(CLI::App& app, const std::string& name, std::vector<double>& values,

@@ -1,0 +1,68 @@
+// Shared plumbing of the `ara` programs (ara and ara-inspection).
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "ara/core/error.hpp"
+#include "ara/core/log.hpp"
+#include "ara/core/pose.hpp"
+#include "ara/core/version.hpp"
+#include "cli.hpp"
+
+namespace ara::app {
+
+void Output::emit(const nlohmann::json& result, const std::string& human) const {
+  if (json)
+    std::cout << result.dump() << std::endl;
+  else
+    std::cerr << human << std::endl;
+}
+
+CLI::Option* add_pose_option(CLI::App& app, const std::string& name, std::vector<double>& values,
+                             const std::string& help) {
+  return app.add_option(name, values, help)->expected(7)->type_name("X Y Z QX QY QZ QW");
+}
+
+Eigen::Isometry3d camera_pose(const world::World& world, const std::vector<double>& camera, const std::string& view,
+                              const std::string& verb) {
+  if (!camera.empty()) return core::pose_from_7(camera);
+  if (!view.empty()) return world.view(view).T_world_camera;
+  throw core::InputError(verb + ": give --camera X Y Z QX QY QZ QW or --view NAME");
+}
+
+const std::vector<std::string>& inspection_verbs() {
+  static const std::vector<std::string> verbs = {"make-seg-data", "train", "eval-seg", "segment", "defect-map"};
+  return verbs;
+}
+
+int run_program(int argc, char** argv, const std::function<void(CLI::App&, Output&, std::function<void()>&)>& add_verbs) {
+  CLI::App app{"ara: autonomy framework of the ARA steel-bridge inspection robot"};
+  app.set_version_flag("--version", std::string("ara ") + core::kVersion);
+  app.require_subcommand(1);
+  app.fallthrough();  // --json and --log-level also after the verb: `ara render ... --json`
+  Output out;
+  std::string log_level = "warn";
+  app.add_flag("--json", out.json, "machine-readable output on stdout");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off")->capture_default_str();
+  std::function<void()> run;
+  add_verbs(app, out, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    core::init_logging(log_level);
+    run();
+    return 0;
+  } catch (const core::InputError& e) {
+    std::cerr << "ara: error: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "ara: internal error: " << e.what() << std::endl;
+    return 1;
+  }
+}
+
+}  // namespace ara::app
