@@ -135,10 +135,14 @@ printf 'not a model\n' > "$tmp/bad.pt"
 expect segment-bad-model 2 "not a model file" -- "$ara" segment "$tmp/seg/images/s5_00001.png" --model "$tmp/bad.pt" --out "$tmp/segout"
 expect segment-no-model 2 "no such model file" -- "$ara" segment "$tmp/seg/images/s5_00001.png" --model "$tmp/none.pt" --out "$tmp/segout"
 expect segment-no-image 2 "unreadable image" -- "$ara" segment "$tmp/none.png" --model "$model" --out "$tmp/segout"
+mkdir -p "$tmp/seg2" && cp -r "$tmp/seg/images" "$tmp/seg/masks" "$tmp/seg2/" && rm "$tmp/seg2/images/s5_00000.png" "$tmp/seg2/masks/s5_00000.png"
 rm "$tmp/seg/masks/s5_00002.png"
 expect eval-seg-missing-mask 2 "image without a mask" -- "$ara" eval-seg --model "$model" --data "$tmp/seg"
 expect defect-map 0 '"true_fraction":0.25' -- "$ara" --json defect-map --world "$src/worlds/two_slabs.yaml" --model "$model" --out "$tmp/maps" --threads 1
 [ -s "$tmp/maps/floor_slab_map.png" ] && [ -s "$tmp/maps/wall_slab_truth.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL defect-map wrote no maps"; }
+expect log-level-before-verb 0 '"images":3' -- "$ara" --log-level warn --json eval-seg --model "$model" --data "$tmp/seg2" --threads 1
+cp "$ara" "$tmp/ara-alone"
+expect no-ara-inspection 1 "cannot run" -- "$tmp/ara-alone" train --data "$tmp/seg" --out "$tmp/x.pt"
 expect bench-segment 0 '"threads":1' -- "$ara" --json bench segment --model "$model" --frames 2 --threads 1
 
 echo "cli: $passed passed, $failed failed"
