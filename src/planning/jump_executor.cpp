@@ -45,15 +45,8 @@ bool on_surface(const Mesh& m, const Eigen::Vector3d& p, double tol) {
 // the surface it leaves: allow.landing_surface).
 std::vector<JointVector> lift_off(const kinematics::SerialChain& chain, const CollisionChecker& checker, const JointVector& q,
                                   const ContactAllowance& allow, const JumpPlanParams& p) {
-  const kinematics::IkSolver ik(chain);
-  const Eigen::Isometry3d sole = chain.forward(q);
-  std::vector<JointVector> path = {q};
-  for (int k = 1; k <= p.approach_steps; ++k) {
-    const kinematics::IkResult r = ik.solve(sole * Eigen::Translation3d(0, 0, p.standoff * k / p.approach_steps), path.back());
-    if (r.status != kinematics::IkStatus::ok || (r.q - path.back()).cwiseAbs().maxCoeff() > 0.2) return {};
-    path.push_back(r.q);
-  }
-  if (!dense_check(checker, path, allow, p.resolution)) return {};
+  const std::vector<JointVector> path = straight_along_z(kinematics::IkSolver(chain), q, chain.forward(q), p.standoff, p.approach_steps);
+  if (path.empty() || !dense_check(checker, path, allow, p.resolution)) return {};
   return path;
 }
 

@@ -35,6 +35,17 @@ void JumpPlanParams::validate() const {
   core::require_positive("jump.sample_period", sample_period);
 }
 
+std::vector<JointVector> straight_along_z(const kinematics::IkSolver& ik, const JointVector& q, const Eigen::Isometry3d& from, double distance,
+                                          int steps) {
+  std::vector<JointVector> path = {q};
+  for (int k = 1; k <= steps; ++k) {
+    const kinematics::IkResult r = ik.solve(from * Eigen::Translation3d(0, 0, distance * k / steps), path.back());
+    if (r.status != kinematics::IkStatus::ok || (r.q - path.back()).cwiseAbs().maxCoeff() >= 0.2) return {};
+    path.push_back(r.q);
+  }
+  return path;
+}
+
 bool dense_check(const CollisionChecker& checker, const std::vector<JointVector>& path, const ContactAllowance& allow, double resolution) {
   for (std::size_t i = 0; i < path.size(); ++i) {
     if (checker.check(path[i], allow).collision) return false;
@@ -105,15 +116,8 @@ JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& 
   std::vector<JointVector> goals;
   for (const JointVector& g : solutions) {
     if (checker.check(g, in_air).collision) continue;
-    std::vector<JointVector> approach = {g};
-    bool ok = true;
-    for (int k = 1; k <= p.approach_steps && ok; ++k) {
-      const Eigen::Isometry3d pose = target * Eigen::Translation3d(0, 0, p.standoff * (1.0 - static_cast<double>(k) / p.approach_steps));
-      const kinematics::IkResult r = ik.solve(pose, approach.back());
-      ok = r.status == kinematics::IkStatus::ok && (r.q - approach.back()).cwiseAbs().maxCoeff() < 0.2;
-      if (ok) approach.push_back(r.q);
-    }
-    if (!ok || !dense_check(checker, approach, allow, p.resolution)) continue;
+    const std::vector<JointVector> approach = straight_along_z(ik, g, standoff, -p.standoff, p.approach_steps);
+    if (approach.empty() || !dense_check(checker, approach, allow, p.resolution)) continue;
     goals.push_back(g);
     approaches.push_back(approach);
   }

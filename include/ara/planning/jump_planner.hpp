@@ -12,6 +12,10 @@
 #include "ara/kinematics/robot_model.hpp"
 #include "ara/planning/collision.hpp"
 
+namespace ara::kinematics {
+class IkSolver;
+}
+
 namespace ara::planning {
 
 struct JumpPlanParams {
@@ -53,6 +57,12 @@ struct JumpPlan {
 /// reason); throws InputError for non-finite input.
 JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& checker, const kinematics::JointVector& start,
                    const Eigen::Isometry3d& target, const ContactAllowance& allow, const JumpPlanParams& params, std::uint64_t seed);
+
+/// The IK path that moves the tip straight along the z axis of `from` (its pose at `q`) by
+/// `distance` (m) in `steps` equal steps, each solve seeded from the last; starts with `q`. Empty
+/// when a solve fails or a joint moves 0.2 rad or more in one step. Not collision-checked.
+std::vector<kinematics::JointVector> straight_along_z(const kinematics::IkSolver& ik, const kinematics::JointVector& q,
+                                                      const Eigen::Isometry3d& from, double distance, int steps);
 
 /// True when every state at most `resolution` apart (max joint step) on the polyline is collision-free.
 bool dense_check(const CollisionChecker& checker, const std::vector<kinematics::JointVector>& path, const ContactAllowance& allow,
