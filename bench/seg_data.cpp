@@ -186,7 +186,8 @@ nlohmann::json defect_maps(const world::World& w, const inspection::Segmenter& m
     const std::vector<std::int8_t> cells = map.cells();
     inspection::SegCounts counts;
     std::size_t on_face = 0, seen = 0, seen_rust = 0;
-    core::RgbImage truth_png(g.cols, g.rows);
+    std::vector<std::int8_t> truth_cells(cells.size());
+    const int n = std::max(1, static_cast<int>(std::lround(g.cell / world::kFaceTexel)));  // texels per cell side
     for (int r = 0; r < g.rows; ++r)
       for (int col = 0; col < g.cols; ++col) {
         const std::size_t i = static_cast<std::size_t>(r) * g.cols + col;
@@ -194,15 +195,13 @@ nlohmann::json defect_maps(const world::World& w, const inspection::Segmenter& m
         // a tie is not scored (with cells of two texels, their centres sit on texel corners).
         const Eigen::Vector2d xy = g.centre(col, r);
         int in = 0, rust = 0;
-        const int n = std::max(1, static_cast<int>(std::lround(g.cell / world::kFaceTexel)));
         for (int a = 0; a < n; ++a)
           for (int b = 0; b < n; ++b) {
             const Eigen::Vector2d t = g.origin + g.cell * Eigen::Vector2d(col + (a + 0.5) / n, r + (b + 0.5) / n);
             in += raster.contains(t), rust += raster.contains(t) && truth.defect_at(t);
           }
         const bool face = raster.contains(xy) && !under_decal(xy), defect = 2 * rust > in;
-        std::uint8_t* px = truth_png.px(col, g.rows - 1 - r);
-        px[0] = defect ? 170 : face ? 200 : 40, px[1] = defect ? 60 : face ? 200 : 40, px[2] = defect ? 20 : face ? 205 : 48;
+        truth_cells[i] = defect ? 1 : face ? 0 : -1;
         if (!face) continue;
         ++on_face;
         if (cells[i] < 0) continue;
@@ -217,7 +216,7 @@ nlohmann::json defect_maps(const world::World& w, const inspection::Segmenter& m
       const std::string stem = (std::filesystem::path(o.out_dir) / m.name).string();
       std::filesystem::create_directories(std::filesystem::path(stem).parent_path());
       core::write_png(stem + "_map.png", map.image());
-      core::write_png(stem + "_truth.png", truth_png);
+      core::write_png(stem + "_truth.png", inspection::cells_image(g.cols, g.rows, truth_cells));
     }
     members.push_back({{"member", m.name},
                        {"views", views},

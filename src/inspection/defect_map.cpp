@@ -70,15 +70,15 @@ double DefectMap::defect_fraction() const {
   return seen ? static_cast<double>(defect) / static_cast<double>(seen) : 0.0;
 }
 
-core::RgbImage DefectMap::image() const {
-  core::RgbImage im(grid_.cols, grid_.rows);
-  const std::vector<std::int8_t> c = cells();
-  for (int r = 0; r < grid_.rows; ++r)
-    for (int col = 0; col < grid_.cols; ++col) {
-      const std::int8_t v = c[static_cast<std::size_t>(r) * grid_.cols + col];
-      std::uint8_t* px = im.px(col, grid_.rows - 1 - r);
-      const std::uint8_t rgb[3][3] = {{40, 40, 48}, {200, 200, 205}, {170, 60, 20}};
-      const auto& k = rgb[v + 1];
+core::RgbImage cells_image(int cols, int rows, const std::vector<std::int8_t>& c) {
+  if (cols <= 0 || rows <= 0 || c.size() != static_cast<std::size_t>(cols) * rows)
+    throw core::InputError(fmt::format("defect map picture: {} cells for {}x{}", c.size(), cols, rows));
+  core::RgbImage im(cols, rows);
+  const std::uint8_t rgb[3][3] = {{40, 40, 48}, {200, 200, 205}, {170, 60, 20}};
+  for (int r = 0; r < rows; ++r)
+    for (int col = 0; col < cols; ++col) {
+      const auto& k = rgb[c[static_cast<std::size_t>(r) * cols + col] + 1];
+      std::uint8_t* px = im.px(col, rows - 1 - r);
       px[0] = k[0], px[1] = k[1], px[2] = k[2];
     }
   return im;

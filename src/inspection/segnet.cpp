@@ -101,7 +101,7 @@ void Segmenter::save(const std::string& path) const {
   }
 }
 
-Segmenter Segmenter::load(const std::string& path) {
+torch::serialize::InputArchive read_archive(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw core::InputError(fmt::format("{}: no such model file", path));
   torch::serialize::InputArchive archive;
   try {
@@ -109,13 +109,22 @@ Segmenter Segmenter::load(const std::string& path) {
   } catch (const c10::Error& e) {
     throw core::InputError(fmt::format("{}: not a model file (libtorch could not read it)", path));
   }
+  return archive;
+}
+
+Segmenter Segmenter::load(const std::string& path) {
+  torch::serialize::InputArchive archive = read_archive(path);
+  return model_from(archive, path);
+}
+
+Segmenter model_from(torch::serialize::InputArchive& archive, const std::string& path) {
   torch::Tensor format, widths, kernel, skips;
   if (!archive.try_read("ara_segnet_format", format) || !archive.try_read("ara_segnet_widths", widths) ||
       !archive.try_read("ara_segnet_kernel", kernel) || !archive.try_read("ara_segnet_skips", skips))
     throw core::InputError(fmt::format("{}: not an ara segmentation model (no ara_segnet header)", path));
   if (format.numel() != 1 || format.item<std::int64_t>() != kFormat)
     throw core::InputError(fmt::format("{}: model format {} is not the supported {}", path, format.numel() == 1 ? format.item<std::int64_t>() : -1, kFormat));
-  auto impl = std::make_unique<Impl>();
+  auto impl = std::make_unique<Segmenter::Impl>();
   if (widths.numel() != 5 || kernel.numel() != 1 || skips.numel() != 1) throw core::InputError(fmt::format("{}: malformed ara_segnet header", path));
   for (int i = 0; i < 5; ++i) impl->config.widths[i] = static_cast<int>(widths[i].item<std::int64_t>());
   impl->config.kernel = static_cast<int>(kernel.item<std::int64_t>());

@@ -28,6 +28,12 @@ struct Segmenter::Impl {
 /// Writes the model's header (format, widths, kernel) and weights into `archive`.
 void write_model(torch::serialize::OutputArchive& archive, const Segmenter& model);
 
+/// A libtorch archive read from `path`; InputError when it is missing or unreadable.
+torch::serialize::InputArchive read_archive(const std::string& path);
+/// The model in an archive written by write_model (a model file or a checkpoint), with the header
+/// checks Segmenter::load documents; `path` names it in errors.
+Segmenter model_from(torch::serialize::InputArchive& archive, const std::string& path);
+
 /// An RGB image as a 1 x 3 x H x W float tensor in [-0.5, 0.5].
 torch::Tensor to_tensor(const core::RgbImage& image);
 /// Pads N x C x H x W on the right and bottom (edge values) to multiples of kSizeMultiple.

@@ -104,12 +104,14 @@ TrainResult train_segmenter(const std::vector<SegSample>& data, const TrainParam
   const std::vector<std::size_t> val(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n_val));
   const std::vector<std::size_t> train_set(order.begin() + static_cast<std::ptrdiff_t>(n_val), order.end());
 
-  Segmenter model(p.net, p.seed);
+  // Resuming: one read of the checkpoint gives the network, the training state and Adam's.
+  torch::serialize::InputArchive in;
+  if (!p.resume.empty()) in = read_archive(p.resume);
+  Segmenter model = p.resume.empty() ? Segmenter(p.net, p.seed) : model_from(in, p.resume);
+  SegNetModule& net = *model.impl().net;
+  torch::optim::Adam adam(net.parameters(), torch::optim::AdamOptions(p.learning_rate));
   Checkpoint ck;
   if (!p.resume.empty()) {
-    model = Segmenter::load(p.resume);  // the network part, with its header checks
-    torch::serialize::InputArchive in;
-    in.load_from(p.resume);
     ck.epoch = static_cast<int>(read_int(in, "ckpt_epoch", p.resume));
     ck.best_epoch = static_cast<int>(read_int(in, "ckpt_best_epoch", p.resume));
     if (read_int(in, "ckpt_seed", p.resume) != static_cast<std::int64_t>(p.seed) ||
@@ -118,19 +120,14 @@ TrainResult train_segmenter(const std::vector<SegSample>& data, const TrainParam
     torch::Tensor iou;
     in.read("ckpt_best_iou", iou);
     ck.best_iou = iou.item<double>();
-    ck.best = snapshot(*model.impl().net);
+    ck.best = snapshot(net);
     for (std::size_t i = 0; i < ck.best.size(); ++i) in.read(fmt::format("ckpt_best_{}", i), ck.best[i]);
-  }
-  SegNetModule& net = *model.impl().net;
-  torch::optim::Adam adam(net.parameters(), torch::optim::AdamOptions(p.learning_rate));
-  if (!p.resume.empty()) {
-    torch::serialize::InputArchive in, opt;
-    in.load_from(p.resume);
+    torch::serialize::InputArchive opt;
     if (!in.try_read("optimizer", opt)) throw core::InputError(fmt::format("{}: not a training checkpoint (no optimizer state)", p.resume));
     adam.load(opt);
   }
 
-  TrainResult result{Segmenter(p.net, p.seed), 0, {}, train_set.size(), val.size()};
+  std::vector<EpochReport> epochs;
   const int steps = static_cast<int>((train_set.size() + p.batch - 1) / p.batch);
   const int first_epoch = ck.epoch + 1, last_epoch = ck.epoch + p.epochs;
   for (int epoch = first_epoch; epoch <= last_epoch; ++epoch) {
@@ -176,15 +173,13 @@ TrainResult train_segmenter(const std::vector<SegSample>& data, const TrainParam
       ck.best = snapshot(net);
     }
     ck.epoch = epoch;
-    result.epochs.push_back(r);
+    epochs.push_back(r);
     if (!p.checkpoint.empty()) save_checkpoint(p.checkpoint, model, adam, ck, p.seed, data.size());
     if (cb.on_epoch) cb.on_epoch(r);
   }
   restore(net, ck.best);
   net.eval();
-  result.best_epoch = ck.best_epoch;
-  result.model = std::move(model);
-  return result;
+  return {std::move(model), ck.best_epoch, std::move(epochs), train_set.size(), val.size()};
 }
 
 SegEvaluation evaluate(const Segmenter& model, const std::vector<SegSample>& data) {

@@ -22,6 +22,10 @@ struct SurfaceGrid {
   Eigen::Vector2d centre(int col, int row) const { return origin + cell * Eigen::Vector2d(col + 0.5, row + 0.5); }
 };
 
+/// A picture of per-cell values (as DefectMap::cells: -1 dark, 0 light grey, 1 rust red), row 0 at
+/// the top; for maps and their ground truth alike.
+core::RgbImage cells_image(int cols, int rows, const std::vector<std::int8_t>& cells);
+
 class DefectMap {
  public:
   explicit DefectMap(const SurfaceGrid& grid);
@@ -35,8 +39,8 @@ class DefectMap {
   std::vector<std::int8_t> cells() const;
   double seen_fraction() const;    // of all cells
   double defect_fraction() const;  // of the seen cells
-  /// A picture: never seen dark, healthy light grey, defect rust red; row 0 at the top.
-  core::RgbImage image() const;
+  /// cells_image of cells().
+  core::RgbImage image() const { return cells_image(grid_.cols, grid_.rows, cells()); }
   const SurfaceGrid& grid() const { return grid_; }
 
  private:

@@ -59,11 +59,11 @@ class Segmenter {
   const SegNetConfig& config() const;
   std::size_t parameter_count() const;
 
-  struct Impl;  // the libtorch module (src/inspection/segnet_impl.hpp), for training
+  struct Impl;  // the libtorch module (src/inspection/segnet_impl.hpp), for loading and training
+  explicit Segmenter(std::unique_ptr<Impl> impl);
   Impl& impl() const { return *impl_; }
 
  private:
-  explicit Segmenter(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 
