@@ -7,14 +7,12 @@
 #include "ara/planning/collision.hpp"
 #include "ara/world/builders.hpp"
 #include "jump_bench.hpp"
+#include "robot_fixture.hpp"
 
 using namespace ara;
 
 namespace {
-const kinematics::RobotModel& robot() {
-  static const kinematics::RobotModel m = kinematics::load_robot_model(std::string(ARA_SOURCE_DIR) + "/models/ara.urdf");
-  return m;
-}
+using test::robot;
 
 struct Obb {
   Eigen::Isometry3d T;

@@ -8,16 +8,14 @@
 #include "ara/planning/jump_executor.hpp"
 #include "ara/world/builders.hpp"
 #include "jump_bench.hpp"
+#include "robot_fixture.hpp"
 
 using namespace ara;
 using namespace ara::planning;
 using kinematics::JointVector;
 
 namespace {
-const kinematics::RobotModel& robot() {
-  static const kinematics::RobotModel m = kinematics::load_robot_model(std::string(ARA_SOURCE_DIR) + "/models/ara.urdf");
-  return m;
-}
+using test::robot;
 
 // Foot A on a floor plate (foot B's mobile place, 0.3 m behind, on it too), a landing plate beyond
 // a gap at the same height.

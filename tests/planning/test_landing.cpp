@@ -8,15 +8,13 @@
 #include "ara/planning/landing.hpp"
 #include "ara/world/builders.hpp"
 #include "jump_bench.hpp"
+#include "robot_fixture.hpp"
 
 using namespace ara;
 using kinematics::JointVector;
 
 namespace {
-const kinematics::RobotModel& robot() {
-  static const kinematics::RobotModel m = kinematics::load_robot_model(std::string(ARA_SOURCE_DIR) + "/models/ara.urdf");
-  return m;
-}
+using test::robot;
 
 JointVector conv() {
   JointVector q;
