@@ -25,6 +25,32 @@ JointVector random_q(const SerialChain& c, std::mt19937_64& rng) {
   return q;
 }
 
+Eigen::Isometry3d tz(double z) { return Eigen::Isometry3d(Eigen::Translation3d(0, 0, z)); }
+Eigen::Isometry3d rot(double a, const Eigen::Vector3d& axis) { return Eigen::Isometry3d(Eigen::AngleAxisd(a, axis)); }
+Eigen::Isometry3d rx(double a) { return rot(a, Eigen::Vector3d::UnitX()); }
+Eigen::Isometry3d ry(double a) { return rot(a, Eigen::Vector3d::UnitY()); }
+Eigen::Isometry3d rz(double a) { return rot(a, Eigen::Vector3d::UnitZ()); }
+
+// T_footA_footB from models/ara.urdf's joint origins (xyz, rpy) and axes, typed in: each joint is
+// Translation * Rot(origin rpy, here pitches only) * Rot(axis, q); `frames` gets every chain link's
+// frame: base_link, link1..link6, end_effector, foot_b.
+Eigen::Isometry3d hand_fk(const JointVector& q, std::vector<Eigen::Isometry3d>* frames) {
+  const Eigen::Isometry3d joint[6] = {
+      tz(0.163) * ry(0.4084) * ry(q[0]),       // j1: xyz (0 0 0.163), rpy (0 0.4084 0), axis y
+      tz(0.089) * rz(q[1]),                    // j2: xyz (0 0 0.089), axis z
+      tz(0.085) * ry(-0.314593) * ry(q[2]),    // j3: xyz (0 0 0.085), rpy (0 -0.314593 0), axis y
+      tz(0.15212) * ry(-0.879646) * ry(q[3]),  // j4: xyz (0 0 0.15212), rpy (0 -0.879646 0), axis y
+      tz(0.085) * rz(q[4]),                    // j5: xyz (0 0 0.085), axis z
+      tz(0.089) * ry(q[5]),                    // j6: xyz (0 0 0.089), axis y
+  };
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  frames->assign(1, T);
+  for (const auto& j : joint) frames->push_back(T = T * j);
+  frames->push_back(T = T * tz(0.163));  // j_end: xyz (0 0 0.163) to end_effector
+  frames->push_back(T = T * rx(M_PI));   // j_foot_b: rpy (pi 0 0), z out of foot B's sole
+  return T;
+}
+
 std::string error_of(const std::string& xml) {
   try {
     parse_robot_model(xml, "bad.urdf");
@@ -45,11 +71,91 @@ TEST(RobotModel, LoadsTheArmFromTheUrdf) {
   EXPECT_EQ(m.boxes.size(), 8u);  // two feet and six links
   EXPECT_EQ(m.chain_links.front(), "base_link");
   EXPECT_EQ(m.chain_links.back(), "foot_b");
-  // All joints zero: the chain is the sum of its offsets with the fixed pitches; check the length
-  // from foot A's sole to foot B's sole against the offsets' total (0.826 m) bent by the pitches.
-  const Eigen::Isometry3d T = m.a_to_b.forward(JointVector::Zero());
-  EXPECT_LT(T.translation().norm(), 0.826);
-  EXPECT_GT(T.translation().norm(), 0.5);
+  const std::vector<std::string> links = {"base_link", "link1", "link2", "link3", "link4", "link5", "link6", "end_effector", "foot_b"};
+  EXPECT_EQ(m.chain_links, links);
+}
+
+// Known answers: T_footA_footB written out from models/ara.urdf's numbers (typed here, not parsed) as
+// the product of elementary transforms, with Eigen only; no project code.
+TEST(Kinematics, ForwardMatchesTheUrdfWrittenOutByHand) {
+  const RobotModel& m = model();
+  const KdlIk kdl(m.a_to_b);
+  const JointVector lo = (JointVector() << -1.4584, -2.8, -1.1858407346, -0.620354, -2.8, -1.05).finished();
+  const JointVector hi = (JointVector() << 0.6416, 2.8, 0.2641592654, 0.849646, 2.8, 1.05).finished();
+  std::vector<JointVector> qs = {JointVector::Zero(), lo, hi,
+                                 (JointVector() << lo[0], hi[1], lo[2], hi[3], lo[4], hi[5]).finished(),
+                                 (JointVector() << hi[0], lo[1], hi[2], lo[3], hi[4], lo[5]).finished(),
+                                 (JointVector() << 0.1, 0.2, -0.3, 0.4, 0.5, -0.6).finished(),
+                                 (JointVector() << -0.7, 1.3, -0.9, 0.2, -2.1, 0.8).finished(),
+                                 (JointVector() << 0.5, -2.5, 0.1, -0.5, 1.7, -0.3).finished()};
+  for (int k = 0; k < kDof; ++k) {  // one joint at a time, the others at zero
+    JointVector q = JointVector::Zero();
+    q[k] = 0.5 * hi[k] + 0.3 * lo[k];
+    qs.push_back(q);
+  }
+  for (const JointVector& q : qs) {
+    SCOPED_TRACE(testing::Message() << "q = " << q.transpose());
+    std::vector<Eigen::Isometry3d> frames;
+    const Eigen::Isometry3d want = hand_fk(q, &frames);
+    const Eigen::Isometry3d got = m.a_to_b.forward(q);
+    EXPECT_LT((got.matrix() - want.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+    Jacobian J;
+    EXPECT_LT((m.a_to_b.forward(q, J).matrix() - want.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((kdl.forward(q).matrix() - want.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+    // The reversed chain (foot B standing) is T_footB_footA = the hand product's inverse.
+    EXPECT_LT((m.b_to_a.forward(q).matrix() - want.inverse().matrix()).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((m.b_to_a.forward(q, J).matrix() - want.inverse().matrix()).cwiseAbs().maxCoeff(), 1e-9);
+    // Every link's frame (the collision boxes hang on them) is the hand product up to that link.
+    const auto poses = m.link_poses(q);
+    ASSERT_EQ(poses.size(), frames.size());
+    for (std::size_t i = 0; i < frames.size(); ++i)
+      EXPECT_LT((poses[i].matrix() - frames[i].matrix()).cwiseAbs().maxCoeff(), 1e-9) << m.chain_links[i];
+  }
+}
+
+TEST(Kinematics, ForwardAtPosesWorkedOutOnPaper) {
+  const RobotModel& m = model();
+  // q = 0: the pitches add up to 0.4084 after j1's offset of 0.163, then 0.4084 - 0.314593 = 0.093807
+  // after j3's, then 0.093807 - 0.879646 = -0.785839 after j4's. Rotating by theta about y carries z
+  // to (sin theta, 0, cos theta), so foot B sits at the offsets 0.163 (unpitched), 0.089 + 0.085 =
+  // 0.174 (at 0.4084), 0.15212 (at 0.093807) and 0.085 + 0.089 + 0.163 = 0.337 (at -0.785839):
+  //   x = 0.174 sin 0.4084 + 0.15212 sin 0.093807 + 0.337 sin(-0.785839)
+  //     = 0.0691026 + 0.0142490 - 0.2384000 = -0.1550484
+  //   z = 0.163 + 0.174 cos 0.4084 + 0.15212 cos 0.093807 + 0.337 cos 0.785839
+  //     = 0.163 + 0.1596898 + 0.1514512 + 0.2381899 = 0.7123309
+  // and foot B's frame is Ry(-0.785839) Rx(pi): x = (cos, 0, -sin(-0.785839)) = (0.7067950, 0, 0.7074184),
+  // y = (0, -1, 0), z = -(sin(-0.785839), 0, cos) = (0.7074184, 0, -0.7067950).
+  const Eigen::Isometry3d T0 = m.a_to_b.forward(JointVector::Zero());
+  EXPECT_NEAR(T0.translation().x(), -0.1550484, 1e-7);
+  EXPECT_NEAR(T0.translation().y(), 0.0, 1e-12);
+  EXPECT_NEAR(T0.translation().z(), 0.7123309, 1e-7);
+  Eigen::Matrix3d R0;
+  R0 << 0.7067950, 0, 0.7074184, 0, -1, 0, 0.7074184, 0, -0.7067950;
+  EXPECT_LT((T0.linear() - R0).cwiseAbs().maxCoeff(), 1e-7);
+  // Foot B standing (the reversed chain): the inverse, rotation R0^T (= R0, symmetric) and position
+  // -R0^T t = (0.7067950 * 0.1550484 - 0.7074184 * 0.7123309, 0, 0.7074184 * 0.1550484 + 0.7067950 * 0.7123309)
+  //         = (0.1095874 - 0.5039160, 0, 0.1096841 + 0.5034719) = (-0.3943286, 0, 0.6131560).
+  const Eigen::Isometry3d B0 = m.b_to_a.forward(JointVector::Zero());
+  EXPECT_NEAR(B0.translation().x(), -0.3943286, 2e-7);
+  EXPECT_NEAR(B0.translation().y(), 0.0, 1e-12);
+  EXPECT_NEAR(B0.translation().z(), 0.6131560, 2e-7);
+  EXPECT_LT((B0.linear() - R0.transpose()).cwiseAbs().maxCoeff(), 1e-7);
+  // q1 = -0.4084, q3 = 0.314593, q4 = 0.879646 cancel the fixed pitches (beyond j3's and j4's
+  // limits, which FK does not care about): the arm stands straight up, foot B's sole at the offsets'
+  // sum 0.163 + 0.089 + 0.085 + 0.15212 + 0.085 + 0.089 + 0.163 = 0.82612 m, facing down (Rx(pi)).
+  const JointVector straight = (JointVector() << -0.4084, 0, 0.314593, 0.879646, 0, 0).finished();
+  const Eigen::Isometry3d Ts = m.a_to_b.forward(straight);
+  EXPECT_LT((Ts.translation() - Eigen::Vector3d(0, 0, 0.82612)).norm(), 1e-12);
+  EXPECT_LT((Ts.linear() - Eigen::Vector3d(1, -1, -1).asDiagonal().toDenseMatrix()).cwiseAbs().maxCoeff(), 1e-12);
+  // Straight up, j2 and j5 turn foot B about the arm's axis: j2 = j5 = pi/4 add up to a quarter turn
+  // about z, Rz(pi/2) Rx(pi): x -> (0, 1, 0), y -> (1, 0, 0), z -> (0, 0, -1); the position does not move.
+  JointVector turned = straight;
+  turned[1] = turned[4] = M_PI / 4;
+  const Eigen::Isometry3d Tt = m.a_to_b.forward(turned);
+  EXPECT_LT((Tt.translation() - Eigen::Vector3d(0, 0, 0.82612)).norm(), 1e-12);
+  Eigen::Matrix3d Rt;
+  Rt << 0, 1, 0, 1, 0, 0, 0, 0, -1;
+  EXPECT_LT((Tt.linear() - Rt).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(RobotModel, BadUrdfNamesTheElement) {
