@@ -11,6 +11,7 @@
 #include "ara/world/builders.hpp"
 #include "ara/world/corrosion.hpp"
 #include "ara/world/rgbd_camera.hpp"
+#include "corrosion_definition.hpp"
 
 using namespace ara;
 
@@ -124,13 +125,10 @@ TEST(RgbdCamera, HoleRendersAsNaNWithItsOutline) {
 TEST(RgbdCamera, ColourAndLabelsAgreeWithTheCorrosionMask) {
   const world::World w = world::load_world(std::string(ARA_SOURCE_DIR) + "/worlds/two_slabs.yaml");
   const world::RgbdCamera cam(w, noiseless());
-  // Ground truth built independently from the world's members.
-  std::vector<core::RegionRaster> rasters;
-  std::vector<world::FaceTexture> masks;
-  for (const auto& m : w.members) {
-    rasters.emplace_back(m.face, world::kFaceTexel);
-    masks.emplace_back(rasters.back(), m.corrosion, 0);
-  }
+  // Ground truth from the corrosion model's definition and the world's members, not the renderer's
+  // FaceTexture (corrosion_definition.hpp).
+  std::vector<world::testing::DefinedCorrosion> masks;
+  for (const auto& m : w.members) masks.emplace_back(m.face, m.corrosion);
   for (const char* view : {"robot_floor", "robot_wall", "overview"}) {
     const Eigen::Isometry3d T = w.view(view).T_world_camera;
     const world::RgbdFrame f = cam.render(T, 2);
@@ -144,11 +142,11 @@ TEST(RgbdCamera, ColourAndLabelsAgreeWithTheCorrosionMask) {
       const Eigen::Vector3d q = world::to_member(m, T * p.cast<double>());
       if (std::abs(q.z()) > 1e-4) continue;  // a side wall
       const Eigen::Vector2d xy = q.head<2>();
-      bool under_marker = false;
+      const world::Marker* under_marker = nullptr;
       for (const auto& mk : w.markers)
-        under_marker |= mk.member == m.name && (xy - mk.xy).lpNorm<Eigen::Infinity>() < mk.size / 2 * 8 / 6 + 5e-3;
+        if (mk.member == m.name && (xy - mk.xy).lpNorm<Eigen::Infinity>() < mk.size / 2 * 8 / 6 + 5e-3) under_marker = &mk;
       if (under_marker) {  // the decal, its quiet zone, and the 5 mm band where pixels average decal and steel
-        if ((xy - w.markers[0].xy).lpNorm<Eigen::Infinity>() < w.markers[0].size / 2 * 8 / 6 - 1e-3) {
+        if ((xy - under_marker->xy).lpNorm<Eigen::Infinity>() < under_marker->size / 2 * 8 / 6 - 1e-3) {
           ++on_marker;
           EXPECT_FALSE(defect);
         }

@@ -2,6 +2,7 @@
 
 #include "ara/world/builders.hpp"
 #include "ara/world/corrosion.hpp"
+#include "corrosion_definition.hpp"
 
 using namespace ara;
 
@@ -40,6 +41,34 @@ TEST(Corrosion, CoverageIsExactToOneCell) {
         }
       EXPECT_EQ(off_face, 0);
       EXPECT_NEAR(static_cast<double>(corroded) / cells, coverage, 1.5 / cells);
+    }
+  }
+}
+
+// FaceTexture (the renderer's and the defect map's truth) is the model's definition, computed in
+// corrosion_definition.hpp without it, cell for cell: a face with holes, several seeds, coverages
+// and patch scales.
+TEST(Corrosion, FaceTextureIsTheDefinition) {
+  const core::Region face = plate_with_holes();
+  const core::RegionRaster raster(face, world::kFaceTexel);
+  for (const double coverage : {0.05, 0.25, 0.6}) {
+    for (const double scale : {0.04, 0.015}) {
+      for (std::uint64_t seed : {1u, 12u}) {
+        SCOPED_TRACE(testing::Message() << "seed " << seed << " coverage " << coverage << " scale " << scale);
+        const world::Corrosion c{seed, coverage, scale};
+        const world::FaceTexture tex(raster, c, 99);
+        const world::testing::DefinedCorrosion truth(face, c);
+        ASSERT_EQ(static_cast<int>(truth.cells_on_face()), count_on_face(raster));
+        int mismatch = 0, corroded = 0;
+        for (int r = 0; r < truth.rows(); ++r)
+          for (int k = 0; k < truth.cols(); ++k) {
+            const Eigen::Vector2d p = truth.cell_centre(k, r);
+            mismatch += tex.defect_at(p) != truth.defect_at(p);
+            corroded += truth.defect_at(p);
+          }
+        EXPECT_NEAR(corroded, coverage * truth.cells_on_face(), 1.0);
+        EXPECT_EQ(mismatch, 0);
+      }
     }
   }
 }
