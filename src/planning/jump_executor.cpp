@@ -190,12 +190,9 @@ JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vecto
         feed(e);
         break;
       }
-      case JumpPhase::securing_landing: {
-        const JumpEvent e = reported(s.phase, JumpEvent::landing_confirmed);
-        if (e == JumpEvent::timeout) excluded[ex.landed] = "the landing magnet did not confirm there";
-        feed(e);
+      case JumpPhase::securing_landing:  // a landing magnet that does not confirm ends in fault_hold: no re-plan
+        feed(reported(s.phase, JumpEvent::landing_confirmed));
         break;
-      }
       case JumpPhase::releasing_standing:
         feed(reported(s.phase, JumpEvent::standing_confirmed));
         break;

@@ -39,11 +39,16 @@ std::vector<JumpPhase> phases(const JumpExecution& ex) {
   return out;
 }
 
+// The log replayed through the sequence (the whole state, sensors included) is safe at every step.
 void expect_safe_and_continuous(const JumpExecution& ex) {
+  const JumpSequence sequence(JumpExecutionParams{}.max_retries);
+  JumpState st;
   for (const auto& r : ex.log) {
-    JumpState st;
-    st.standing = r.standing, st.landing = r.landing, st.same_surface = r.same_surface;
-    EXPECT_TRUE(JumpSequence::safe(st)) << to_string(r.from) << " -> " << to_string(r.to);
+    ASSERT_TRUE(sequence.handle(st, r.event)) << to_string(r.event) << " in " << to_string(st);
+    EXPECT_EQ(st.phase, r.to);
+    EXPECT_EQ(st.standing, r.standing);
+    EXPECT_EQ(st.landing, r.landing);
+    EXPECT_TRUE(JumpSequence::safe(st)) << to_string(r.from) << " -> " << to_string(st);
   }
   for (std::size_t i = 1; i < ex.segments.size(); ++i)
     EXPECT_LT((ex.segments[i].trajectory.q.front() - ex.segments[i - 1].trajectory.q.back()).norm(), 1e-9)
@@ -112,37 +117,50 @@ TEST(JumpExecutor, UnconfirmedContactRetreatsToConvAndLandsOnTheNextCandidate) {
   }
 }
 
-TEST(JumpExecutor, FaultsHoldOrAbortAndNeverReleaseAFootInTheAir) {
+TEST(JumpExecutor, FaultsHoldBothMagnetsTouchedAndNeverReleaseAFoot) {
   const auto cands = candidates();
-  // The landing magnet's sensors disagree while securing it: hold, the standing foot still touched.
+  // The landing magnet's sensors disagree while securing it: fault_hold, the standing foot still held.
   const OutcomeModel disagree = [](JumpPhase phase, int, JumpEvent nominal) {
     return phase == JumpPhase::securing_landing ? JumpEvent::landing_disagree : nominal;
   };
   const JumpExecution held = execute_jump(robot(), scene(), "floor", cands, {}, disagree, 3);
-  EXPECT_EQ(held.state.phase, JumpPhase::holding);
+  EXPECT_EQ(held.state.phase, JumpPhase::fault_hold);
   EXPECT_EQ(held.state.report, "landing magnet sensors disagree");
-  EXPECT_TRUE(held.state.fault);
   EXPECT_EQ(held.log.back().standing, Magnet::touched);
+  EXPECT_EQ(held.log.back().landing, Magnet::touching);
   expect_safe_and_continuous(held);
-  // The standing magnet never confirms: abort before anything moves.
+  // The standing magnet never confirms: fault_hold before anything moves, both commanded touched.
   const OutcomeModel no_standing = [](JumpPhase phase, int, JumpEvent nominal) {
     return phase == JumpPhase::securing_standing ? JumpEvent::timeout : nominal;
   };
-  const JumpExecution aborted = execute_jump(robot(), scene(), "floor", cands, {}, no_standing, 3);
-  EXPECT_EQ(aborted.state.phase, JumpPhase::aborted);
-  EXPECT_TRUE(aborted.segments.empty());
-  // The landing magnet times out every time: released while the standing foot holds, retreat,
-  // re-plan on the other candidate, then hold when the retries are spent.
+  const JumpExecution stopped = execute_jump(robot(), scene(), "floor", cands, {}, no_standing, 3);
+  EXPECT_EQ(stopped.state.phase, JumpPhase::fault_hold);
+  EXPECT_EQ(stopped.state.report, "standing magnet did not confirm touched");
+  EXPECT_EQ(stopped.log.back().landing, Magnet::touching);
+  EXPECT_TRUE(stopped.segments.empty());
+  // The landing magnet times out: it may be half attached, so it is not pulled off; no re-plan.
   const OutcomeModel landing_magnet_dead = [](JumpPhase phase, int, JumpEvent nominal) {
     return phase == JumpPhase::securing_landing ? JumpEvent::timeout : nominal;
   };
-  JumpExecutionParams p;
-  p.max_retries = 1;
-  const JumpExecution spent = execute_jump(robot(), scene(), "floor", cands, p, landing_magnet_dead, 3);
-  EXPECT_EQ(spent.state.phase, JumpPhase::holding);
+  const JumpExecution spent = execute_jump(robot(), scene(), "floor", cands, {}, landing_magnet_dead, 3);
+  EXPECT_EQ(spent.state.phase, JumpPhase::fault_hold);
   EXPECT_EQ(spent.state.report, "landing magnet did not confirm touched");
+  EXPECT_EQ(spent.state.retries, 0);
+  EXPECT_EQ(spent.segments.size(), 3u);  // to_convenient, to_target, approach
   for (const auto& r : spent.log) EXPECT_NE(r.standing, Magnet::releasing) << to_string(r.to);
   expect_safe_and_continuous(spent);
+  // Power lost while the follower moves (the landing foot holds): both commanded touched,
+  // nothing confirmed while the sensors are dark.
+  const OutcomeModel dark = [](JumpPhase phase, int, JumpEvent nominal) {
+    return phase == JumpPhase::following ? JumpEvent::power_lost : nominal;
+  };
+  const JumpExecution lost = execute_jump(robot(), scene(), "floor", cands, {}, dark, 3);
+  EXPECT_EQ(lost.state.phase, JumpPhase::fault_hold);
+  EXPECT_EQ(lost.state.report, "power lost");
+  EXPECT_FALSE(lost.state.powered);
+  EXPECT_EQ(lost.log.back().standing, Magnet::touching);
+  EXPECT_EQ(lost.log.back().landing, Magnet::touching);
+  expect_safe_and_continuous(lost);
 }
 
 TEST(JumpExecutor, NoReachableCandidateRetriesThenHolds) {

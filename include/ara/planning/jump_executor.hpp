@@ -36,7 +36,7 @@ struct JumpExecutionParams {
 
 /// What the robot reports while the executor waits in `phase` (the `visit`-th time, from 0): the
 /// model returns `nominal` for success or a failure event (timeout, contact_not_confirmed, a
-/// magnet's sensors disagreeing). The default model always returns `nominal`.
+/// magnet's sensors disagreeing, a grip lost, a slip, power lost). The default model always returns `nominal`.
 using OutcomeModel = std::function<JumpEvent(JumpPhase phase, int visit, JumpEvent nominal)>;
 
 struct PhaseRecord {
@@ -55,7 +55,7 @@ struct TrajectorySegment {
 };
 
 struct JumpExecution {
-  JumpState state;                          // final: done, aborted or holding (with the report), or mobile if it never started
+  JumpState state;                          // final: done, holding or fault_hold (with the report), or mobile if it never started
   std::vector<PhaseRecord> log;             // every transition, in order
   std::vector<TrajectorySegment> segments;  // every motion commanded, in order
   LandingChoice landing;                    // the last landing choice made
