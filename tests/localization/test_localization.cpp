@@ -1,8 +1,12 @@
+#include <algorithm>
+#include <iostream>
+
 #include <gtest/gtest.h>
 
 #include "ara/core/error.hpp"
 #include "ara/core/pose.hpp"
 #include "ara/localization/marker_localizer.hpp"
+#include "ara/world/builders.hpp"
 #include "ara/world/rgbd_camera.hpp"
 #include "localization_eval.hpp"
 
@@ -47,6 +51,120 @@ TEST(Localization, FromTheRobotsViewOfTheTwoSlabs) {
   EXPECT_NE(wrong.reason.find("normal"), std::string::npos) << wrong.reason;
 }
 
+namespace {
+// The two slabs with a steel plate (an occluder) between the robot_floor camera and the marker,
+// `along` of the way from the marker to the camera, facing the camera, `size` square, its centre
+// shifted by `shift` (m, camera x and y) off the line of sight to the marker's centre.
+world::World with_occluder(const world::World& w, double along, double size, const Eigen::Vector2d& shift) {
+  const Eigen::Isometry3d T_world_camera = w.view("robot_floor").T_world_camera;
+  const Eigen::Vector3d marker = world::marker_pose(w, w.markers[0]).translation();
+  Eigen::Isometry3d pose = T_world_camera;
+  pose.linear() = T_world_camera.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // z to the camera
+  pose.translation() = marker + along * (T_world_camera.translation() - marker) + T_world_camera.linear().leftCols<2>() * shift;
+  world::World out = w;
+  out.members.push_back(world::plate("occluder", pose, size, size, 0.005));
+  return out;
+}
+
+struct Coverage {
+  int inside = 0, covered = 0;  // pixels whose line of sight meets the marker's black square; of those, hitting the occluder
+  int border = 0, border_covered = 0;  // the same for the square's black border (its outer cell ring)
+};
+// From the geometry alone (pixel rays meeting the floor's plane z = 0) which pixels look at the
+// marker, and from the rendered labels which of those see the occluder instead.
+Coverage coverage(const world::World& w, const core::CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera,
+                  const std::vector<std::uint16_t>& label, int occluder) {
+  const Eigen::Isometry3d T_marker_world = world::marker_pose(w, w.markers[0]).inverse();
+  const double half = w.markers[0].size / 2, cell = w.markers[0].size / 6, margin = 0.002;  // 4x4 bits + border: 6 cells
+  Coverage c;
+  for (int v = 0; v < K.height; ++v)
+    for (int u = 0; u < K.width; ++u) {
+      const Eigen::Vector3d d = T_world_camera.linear() * K.ray(u, v);
+      if (d.z() >= 0) continue;
+      const Eigen::Vector3d hit = T_world_camera.translation() - T_world_camera.translation().z() / d.z() * d;
+      const double r = (T_marker_world * hit).head<2>().lpNorm<Eigen::Infinity>();
+      if (r > half - margin) continue;
+      const bool hidden = (label[static_cast<std::size_t>(v) * K.width + u] & ~world::kDefectBit) == occluder + 1;
+      ++c.inside, c.covered += hidden;
+      if (r > half - cell + margin) ++c.border, c.border_covered += hidden;
+    }
+  return c;
+}
+}  // namespace
+
+// A marker really occluded: a steel plate in the scene between the camera and the marker (the
+// labels show which of the marker's pixels it hides). Hidden entirely: no pose. Hidden in part:
+// no pose, or one as good as the clean view's (the goal at this range: 5 mm, 1 deg).
+TEST(Localization, AnOccludedMarkerGivesNoPoseOrAGoodOne) {
+  const world::World clean = world::load_world(std::string(ARA_SOURCE_DIR) + "/worlds/two_slabs.yaml");
+  const Eigen::Isometry3d T_world_camera = clean.view("robot_floor").T_world_camera;
+  const Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();  // the view's base (see above)
+  const Eigen::Isometry3d T_base_camera = T_world_camera;
+  const int floor = clean.member_index(clean.markers[0].member), occluder = static_cast<int>(clean.members.size());
+  const double bound_m = 0.005, bound_deg = 1.0;
+  auto error_of = [&](const localization::Localization& loc) {
+    return std::pair{(loc.T_world_base.translation() - T_world_base.translation()).norm(),
+                     Eigen::AngleAxisd(loc.T_world_base.linear().transpose() * T_world_base.linear()).angle() * 180 / M_PI};
+  };
+  {  // The same view without the plate: the marker is all there and gives a good pose.
+    const world::RgbdCamera camera(clean, world::CameraModel{});
+    const auto frame = camera.render(T_world_camera, 1);
+    const Coverage c = coverage(clean, camera.model().intrinsics, T_world_camera, frame.label, floor);  // here "covered" = seen on the floor
+    ASSERT_GT(c.inside, 1000);
+    ASSERT_EQ(c.covered, c.inside);
+    const auto loc = localization::localize(frame.rgb, camera.model().intrinsics, map_of(clean), T_base_camera);
+    ASSERT_EQ(loc.status, localization::LocalizationStatus::ok) << loc.reason;
+    EXPECT_LT(error_of(loc).first, bound_m);
+    EXPECT_LT(error_of(loc).second, bound_deg);
+  }
+  struct Case {
+    const char* name;
+    double size;            // m, side of the plate
+    Eigen::Vector2d shift;  // m
+    double min_covered, max_covered;  // fraction of the marker's pixels the plate must hide
+    bool border_intact;     // the plate hides none of the black border (only code bits)
+  };
+  // Half way to the camera, a shift s off the line of sight moves the plate's shadow 2 s at the marker
+  // (measured perpendicular to the line of sight): a 0.15 m plate hides 0.3 m there, the 8 cm marker
+  // (at most 0.07 m across that plane) entirely; shifted by half its side, its edge runs through the
+  // marker's centre (half hidden), shifted so in x and y, a quadrant; a 16 mm plate hides +-16 mm
+  // about the centre, at most +-20 mm on the floor seen 35 deg off its normal: code bits only, inside
+  // the black border's inner edge at +-26.7 mm; a 4 mm plate shifted onto one of the 13.3 mm bit
+  // cells hides part of that bit alone.
+  const Case cases[] = {{"all", 0.15, {0, 0}, 1.0, 1.0, false},
+                        {"half", 0.15, {0.075, 0}, 0.4, 0.6, false},
+                        {"quadrant", 0.15, {0.075, 0.075}, 0.15, 0.35, false},
+                        {"code bits", 0.016, {0, 0}, 0.1, 0.4, true},
+                        {"one bit", 0.004, {-0.0033, -0.0025}, 0.01, 0.028, true}};  // at most 1/36 of the square
+  for (const Case& k : cases) {
+    SCOPED_TRACE(k.name);
+    const world::World w = with_occluder(clean, 0.5, k.size, k.shift);
+    const world::RgbdCamera camera(w, world::CameraModel{});
+    const auto frame = camera.render(T_world_camera, 1);
+    const Coverage c = coverage(w, camera.model().intrinsics, T_world_camera, frame.label, occluder);
+    ASSERT_GT(c.inside, 1000);
+    const double covered = static_cast<double>(c.covered) / c.inside;
+    ASSERT_GE(covered, k.min_covered);
+    ASSERT_LE(covered, k.max_covered);
+    if (k.border_intact) {
+      ASSERT_GT(c.border, 300);
+      ASSERT_EQ(c.border_covered, 0);
+    }
+    const auto loc = localization::localize(frame.rgb, camera.model().intrinsics, map_of(w), T_base_camera);
+    std::cout << k.name << ": " << 100 * covered << " % of the marker hidden: " << localization::to_string(loc.status) << " "
+              << (loc.status == localization::LocalizationStatus::ok ? std::to_string(1000 * error_of(loc).first) + " mm off" : loc.reason) << "\n";
+    if (k.min_covered == 1.0) {
+      EXPECT_EQ(loc.status, localization::LocalizationStatus::no_marker);
+      EXPECT_EQ(std::count_if(loc.markers.begin(), loc.markers.end(), [](const auto& m) { return m.used; }), 0);
+    } else if (loc.status == localization::LocalizationStatus::ok) {
+      EXPECT_LT(error_of(loc).first, bound_m);
+      EXPECT_LT(error_of(loc).second, bound_deg);
+    } else {
+      EXPECT_FALSE(loc.reason.empty());
+    }
+  }
+}
+
 TEST(Localization, NoMarkerGivesNoPose) {
   const world::World w = world::load_world(std::string(ARA_SOURCE_DIR) + "/worlds/two_slabs.yaml");
   const world::RgbdCamera camera(w, world::CameraModel{});
@@ -72,10 +190,11 @@ TEST(Localization, MeetsTheAccuracyGoalAndNeverReturnsACutOffMarker) {
   EXPECT_LE(at["yaw_deg"]["p95"].get<double>(), 1.0);
   EXPECT_EQ(r["cut_off"]["poses"].get<int>(), 0);
   EXPECT_GT(r["cut_off"]["views"].get<int>(), 20);
-  // Occluded markers: either rejected, or a pose as good as the clean ones.
-  if (r["occluded"]["poses"].get<int>() > 0) {
-    EXPECT_LE(r["occluded"]["position_mm"]["max"].get<double>(), 30.0);
-  }
+  // Markers partly under a painted bar: either rejected, or a pose no worse than the clean ones
+  // over the same distances (p95 up to 22 mm beyond 0.85 m, docs/localization.md); "max" is -1
+  // when there are none.
+  EXPECT_GT(r["occluded"]["views"].get<int>(), 20);
+  EXPECT_LE(r["occluded"]["position_mm"]["max"].get<double>(), 30.0);
 }
 
 TEST(Localization, MapFileErrorsNameTheKey) {
