@@ -39,7 +39,7 @@ nlohmann::json bench_ik(const IkBenchOptions& o) {
   const kinematics::RobotModel model = kinematics::load_robot_model(o.urdf);
   const kinematics::SerialChain& chain = o.standing == "a" ? model.a_to_b : model.b_to_a;
   kinematics::IkParams params;
-  params.time_limit_ms = o.time_limit_ms;
+  params.max_attempts = o.attempts;
   params.accept_tolerance = o.tolerance;
   const kinematics::IkSolver ours(chain, params);
   // KDL's tolerance is on the twist norm: 1e-6 keeps both position and rotation below 1e-5.
@@ -89,6 +89,7 @@ nlohmann::json bench_ik(const IkBenchOptions& o) {
           {"count", o.count},
           {"seed", o.seed},
           {"standing", o.standing},
+          {"attempts", o.attempts},
           {"time_limit_ms", o.time_limit_ms},
           {"tolerance", o.tolerance},
           {"cpu", cpu_model()}};

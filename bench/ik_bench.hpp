@@ -10,9 +10,10 @@ namespace ara::bench {
 struct IkBenchOptions {
   int count = 10000;              // random joint vectors within limits
   std::uint64_t seed = 1;
-  double time_limit_ms = 5.0;     // per query
+  int attempts = 500;             // ours: IK attempts per query (its bound)
+  double time_limit_ms = 5.0;     // KDL with restarts: per query (the TRAC-IK protocol's budget)
   double tolerance = 1e-5;        // m and rad
-  std::string urdf = "models/ara.urdf";
+  std::string urdf;               // the robot model (URDF)
   std::string standing = "a";     // "a": foot A stands (chain A to B), "b": the reversed chain
 };
 

@@ -77,7 +77,8 @@ nlohmann::json bench_jump(const JumpBenchOptions& o) {
   const kinematics::RobotModel robot = kinematics::load_robot_model(o.urdf);
   std::mt19937_64 rng(o.seed);
   const char* types[] = {"floor_to_wall", "floor_to_lower", "across_gap", "wall_to_floor"};
-  Tally ours, baseline;
+  const planning::JumpPlanner planners[] = {planning::JumpPlanner::ours, planning::JumpPlanner::plain, planning::JumpPlanner::plain_simplify_max};
+  std::map<planning::JumpPlanner, Tally> tally;
   nlohmann::json per_type = nlohmann::json::object();
   kinematics::IkParams ikp;
   const kinematics::IkSolver ik(robot.a_to_b, ikp);
@@ -91,7 +92,7 @@ nlohmann::json bench_jump(const JumpBenchOptions& o) {
     planning::ContactAllowance allow{"floor", "target"};
     // Feasible: the landing pose and the stand-off 2 cm above it have IK solutions, the landing
     // one collision-free (the approach between them is the planner's to find).
-    const auto sols = ik.solve_all(q.target, robot.a_to_b.mid_range(), 10.0);
+    const auto sols = ik.solve_all(q.target, robot.a_to_b.mid_range(), 300, 50).solutions;
     bool feasible = false;
     for (const auto& s : sols) feasible = feasible || !checker.check(s, allow).collision;
     feasible = feasible && ik.solve(q.target * Eigen::Translation3d(0, 0, planning::JumpPlanParams{}.standoff), robot.a_to_b.mid_range()).status ==
@@ -102,13 +103,13 @@ nlohmann::json bench_jump(const JumpBenchOptions& o) {
     planning::ContactAllowance standing_only{"floor", ""};
     if (!feasible || checker.check(conv, standing_only).collision) continue;
     ++made;
-    for (int m = 0; m < 2; ++m) {
+    for (const planning::JumpPlanner planner : planners) {
       planning::JumpPlanParams p;
-      p.baseline = m == 1;
+      p.planner = planner;
       const planning::JumpPlan plan = planning::plan_jump(robot, checker, conv, q.target, allow, p, o.seed + made);
-      Tally& t = m == 0 ? ours : baseline;
+      Tally& t = tally[planner];
       ++t.queries;
-      if (!plan.ok) {
+      if (!plan) {
         ++t.failures[q.type + ": " + plan.reason];
         continue;
       }
@@ -121,7 +122,9 @@ nlohmann::json bench_jump(const JumpBenchOptions& o) {
       t.length.push_back(plan.length_rad);
     }
   }
-  return {{"ours", ours.json()}, {"baseline", baseline.json()}, {"queries", made}, {"seed", o.seed}, {"cpu", cpu_model()}};
+  nlohmann::json out = {{"queries", made}, {"seed", o.seed}, {"cpu", cpu_model()}};
+  for (const planning::JumpPlanner planner : planners) out[planning::to_string(planner)] = tally[planner].json();
+  return out;
 }
 
 }  // namespace ara::bench

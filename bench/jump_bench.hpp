@@ -1,5 +1,6 @@
 #pragma once
-// Jump planning: ours against plain OMPL RRT-Connect on the same feasible queries.
+// Jump planning: ours against plain OMPL RRT-Connect, without and with OMPL's simplifyMax, on the
+// same feasible queries.
 #include <cstdint>
 #include <string>
 
@@ -13,14 +14,15 @@ namespace ara::bench {
 struct JumpBenchOptions {
   int count = 100;
   std::uint64_t seed = 1;
-  std::string urdf = "models/ara.urdf";
+  std::string urdf;  // the robot model (URDF)
 };
 
 /// A world member as the planner's plain collision mesh (world frame; planning does not include world).
 planning::Mesh mesh_of(const world::Member& member);
 
 /// Feasible queries over four scene types (floor to a perpendicular wall, floor to a plate 7 cm
-/// lower, across a gap, wall to floor), each solved by ours and by the baseline.
+/// lower, across a gap, wall to floor), each solved by every `JumpPlanner`: {"ours": {...}, "plain": {...},
+/// "plain_simplify_max": {...}} with success, validity at 0.005 rad, time and path length.
 nlohmann::json bench_jump(const JumpBenchOptions& options);
 
 }  // namespace ara::bench

@@ -15,12 +15,19 @@ namespace ara::kinematics {
 void IkParams::validate() const {
   core::require_in_range("ik.tolerance", tolerance, 1e-12, 1e-2);
   core::require_in_range("ik.accept_tolerance", accept_tolerance, tolerance, 1.0);
-  core::require_in_range("ik.time_limit_ms", time_limit_ms, 0.0, 1e6);
   core::require_in_range("ik.max_iterations", max_iterations, 1, 1e6);
   core::require_in_range("ik.max_attempts", max_attempts, 1, 1e9);
+  core::require_in_range("ik.timeout_ms", timeout_ms, 1e-3, 1e7);
 }
 
-const char* to_string(IkStatus s) { return s == IkStatus::ok ? "ok" : "unreachable"; }
+const char* to_string(IkStatus s) {
+  switch (s) {
+    case IkStatus::ok: return "ok";
+    case IkStatus::unreachable: return "unreachable";
+    case IkStatus::timeout: return "timeout";
+  }
+  return "?";
+}
 
 namespace {
 using Vector6 = Eigen::Matrix<double, 6, 1>;
@@ -34,6 +41,17 @@ Vector6 twist_error(const Eigen::Isometry3d& target, const Eigen::Isometry3d& T)
   e.tail<3>() = aa.angle() * aa.axis();
   return e;
 }
+
+// The safety net: true once `timeout_ms` has passed since construction.
+class Deadline {
+ public:
+  explicit Deadline(double timeout_ms)
+      : end_(Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(timeout_ms))) {}
+  bool passed() const { return Clock::now() > end_; }
+
+ private:
+  Clock::time_point end_;
+};
 
 struct Rng {
   std::uint64_t state;
@@ -113,19 +131,34 @@ void IkSolver::descend(const Eigen::Isometry3d& target, JointVector& q, PoseErro
   error = pose_error(target, T);
 }
 
-IkResult IkSolver::solve(const Eigen::Isometry3d& target, const JointVector& seed) const {
+void IkSolver::check_input(const Eigen::Isometry3d& target, const JointVector& seed) const {
   if (!target.matrix().allFinite()) throw core::InputError("ik: the target pose is not finite");
   if (!seed.allFinite()) throw core::InputError("ik: the seed joint vector is not finite");
-  const auto start = Clock::now();
-  const auto deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(params_.time_limit_ms));
-  Rng rng{params_.seed};
+}
+
+JointVector IkSolver::restart(std::uint64_t& rng_state) const {
+  Rng rng{rng_state};
+  JointVector q;
+  for (int i = 0; i < kDof; ++i) q[i] = lower_[i] + rng.uniform() * (upper_[i] - lower_[i]);
+  rng_state = rng.state;
+  return q;
+}
+
+IkResult IkSolver::solve(const Eigen::Isometry3d& target, const JointVector& seed) const {
+  check_input(target, seed);
+  const Deadline deadline(params_.timeout_ms);
+  std::uint64_t rng = params_.seed;
   IkResult best;
   double best_cost = std::numeric_limits<double>::infinity();
+  bool timed_out = false;
   JointVector q = seed.cwiseMax(lower_).cwiseMin(upper_);
   for (int attempt = 0; attempt < params_.max_attempts; ++attempt) {
     if (attempt > 0) {
-      if (Clock::now() > deadline) break;
-      for (int i = 0; i < kDof; ++i) q[i] = lower_[i] + rng.uniform() * (upper_[i] - lower_[i]);
+      if (deadline.passed()) {
+        timed_out = true;
+        break;
+      }
+      q = restart(rng);
     }
     PoseError err;
     descend(target, q, err, best.iterations);
@@ -145,42 +178,50 @@ IkResult IkSolver::solve(const Eigen::Isometry3d& target, const JointVector& see
     }
   }
   best.reached = chain_.forward(best.q);
-  if (best.status != IkStatus::ok)
-    best.reason = fmt::format("no solution within limits after {} attempts in {:.1f} ms: closest {:.2e} m, {:.2e} rad", best.attempts,
-                              std::chrono::duration<double, std::milli>(Clock::now() - start).count(), best.error.position,
-                              best.error.rotation);
+  if (best.status == IkStatus::ok) return best;
+  best.status = timed_out ? IkStatus::timeout : IkStatus::unreachable;
+  best.reason = timed_out ? fmt::format("timeout: the {:.0f} ms safety net stopped the search after {} of {} attempts", params_.timeout_ms,
+                                        best.attempts, params_.max_attempts)
+                          : fmt::format("no solution within limits after {} attempts", best.attempts);
+  best.reason += fmt::format(": closest {:.2e} m, {:.2e} rad", best.error.position, best.error.rotation);
   return best;
 }
 
-std::vector<JointVector> IkSolver::solve_all(const Eigen::Isometry3d& target, const JointVector& seed, double time_limit_ms,
-                                             int patience) const {
-  if (!target.matrix().allFinite()) throw core::InputError("ik: the target pose is not finite");
-  if (!seed.allFinite()) throw core::InputError("ik: the seed joint vector is not finite");
+IkSolutions IkSolver::solve_all(const Eigen::Isometry3d& target, const JointVector& seed, int max_attempts, int patience) const {
+  check_input(target, seed);
+  if (max_attempts < 1) throw core::InputError(fmt::format("ik: solve_all max_attempts {} is below 1", max_attempts));
   if (patience < 0) throw core::InputError(fmt::format("ik: solve_all patience {} is negative", patience));
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(time_limit_ms));
-  Rng rng{params_.seed};
-  std::vector<JointVector> found;
+  const Deadline deadline(params_.timeout_ms);
+  std::uint64_t rng = params_.seed;
+  IkSolutions out;
   JointVector q = seed.cwiseMax(lower_).cwiseMin(upper_);
   int since_new = 0;  // restarts in a row without a new solution
-  for (int attempt = 0; attempt < params_.max_attempts && (attempt == 0 || Clock::now() < deadline); ++attempt) {
-    if (patience > 0 && !found.empty() && since_new >= patience) break;
+  bool timed_out = false;
+  for (int attempt = 0; attempt < max_attempts; ++attempt) {
+    if (patience > 0 && !out.solutions.empty() && since_new >= patience) break;
+    if (attempt > 0) {
+      if (deadline.passed()) {
+        timed_out = true;
+        break;
+      }
+      q = restart(rng);
+    }
     ++since_new;
-    if (attempt > 0)
-      for (int i = 0; i < kDof; ++i) q[i] = lower_[i] + rng.uniform() * (upper_[i] - lower_[i]);
+    out.attempts = attempt + 1;
     PoseError err;
     int iterations = 0;
     descend(target, q, err, iterations);
-    if (err.position >= params_.accept_tolerance ||
-        err.rotation >= params_.accept_tolerance || !chain_.within_limits(q))
-      continue;
-    const bool known = std::any_of(found.begin(), found.end(), [&](const JointVector& f) { return (f - q).norm() < 1e-3; });
+    if (err.position >= params_.accept_tolerance || err.rotation >= params_.accept_tolerance || !chain_.within_limits(q)) continue;
+    const bool known = std::any_of(out.solutions.begin(), out.solutions.end(), [&](const JointVector& f) { return (f - q).norm() < 1e-3; });
     if (!known) {
-      found.push_back(q);
+      out.solutions.push_back(q);
       since_new = 0;
     }
   }
-  std::sort(found.begin(), found.end(), [&](const JointVector& a, const JointVector& b) { return (a - seed).norm() < (b - seed).norm(); });
-  return found;
+  std::sort(out.solutions.begin(), out.solutions.end(),
+            [&](const JointVector& a, const JointVector& b) { return (a - seed).norm() < (b - seed).norm(); });
+  out.status = timed_out ? IkStatus::timeout : out.solutions.empty() ? IkStatus::unreachable : IkStatus::ok;
+  return out;
 }
 
 }  // namespace ara::kinematics

@@ -119,7 +119,7 @@ JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vecto
       return fmt::format("the follower's place ({:.2f}, {:.2f}) in the landing foot's frame is not on '{}'", place.translation().x(),
                          place.translation().y(), surface);
     const JumpPlan fp = plan_jump(robot, checker_b, lift.back(), place, {surface, surface}, pp, seed + 7 * i + 1);
-    if (!fp.ok) return "the follower cannot follow: " + fp.reason;
+    if (!fp) return "the follower cannot follow: " + fp.reason;
     std::vector<JointVector> path = lift;
     path.insert(path.end(), fp.waypoints.begin() + 1, fp.waypoints.end());
     follower_of[i] = {path, place};
@@ -161,7 +161,7 @@ JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vecto
         if (ex.landing.ok) {
           ex.landed = ex.landing.chosen;
           ex.follower_target = follower_of.at(ex.landed).second;
-          feed(JumpEvent::plan_ok, fmt::format("landing on candidate {} ({:.1f} ms)", ex.landed, ex.landing.total_ms));
+          feed(JumpEvent::plan_ok, fmt::format("landing on candidate {}", ex.landed));
         } else {
           const bool ik = std::all_of(ex.landing.outcomes.begin(), ex.landing.outcomes.end(), [](const LandingOutcome& o) { return ik_reason(o.reason); });
           feed(ik ? JumpEvent::ik_failed : JumpEvent::plan_failed, ex.landing.reason);

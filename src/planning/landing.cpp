@@ -24,7 +24,7 @@ const char* to_string(LandingStatus s) {
 
 void LandingParams::validate() const {
   plan.validate();
-  core::require_positive("landing.screen_ik_ms", screen_ik_ms);
+  core::require_in_range("landing.screen_ik_attempts", screen_ik_attempts, 1, 100000000);
 }
 
 namespace {
@@ -37,10 +37,12 @@ kinematics::SerialChain without_limits(const kinematics::SerialChain& chain) {
 
 // Why `pose` has no IK solution within the limits: the joints beyond their limits in the solution
 // without limits that violates them least, or plainly unreachable.
-std::string why_unreachable(const kinematics::SerialChain& chain, const Eigen::Isometry3d& pose, const JointVector& seed, double budget_ms,
-                            int patience, const char* what) {
-  const kinematics::IkSolver free_ik(without_limits(chain));
-  const std::vector<JointVector> free = free_ik.solve_all(pose, seed, budget_ms, patience);
+std::string why_unreachable(const kinematics::SerialChain& chain, const kinematics::IkParams& params, const Eigen::Isometry3d& pose,
+                            const JointVector& seed, int attempts, int patience, const char* what) {
+  const kinematics::IkSolver free_ik(without_limits(chain), params);
+  const kinematics::IkSolutions all = free_ik.solve_all(pose, seed, attempts, patience);
+  if (all.status == kinematics::IkStatus::timeout) return fmt::format("timeout: the IK safety net stopped the search for the {}", what);
+  const std::vector<JointVector>& free = all.solutions;
   if (free.empty()) return fmt::format("unreachable: no IK solution for the {}", what);
   const JointVector lo = chain.lower(), hi = chain.upper();
   auto violation = [&](const JointVector& q) { return ((lo - q).cwiseMax(0) + (q - hi).cwiseMax(0)).sum(); };
@@ -60,10 +62,13 @@ std::string screen_landing(const kinematics::RobotModel& robot, const CollisionC
   if (!start.allFinite()) throw core::InputError("landing: the start joint vector is not finite");
   const kinematics::SerialChain& chain = chain_from(robot, checker.base());
   kinematics::IkParams ikp;
-  ikp.time_limit_ms = p.screen_ik_ms;
+  ikp.max_attempts = p.screen_ik_attempts;
+  ikp.timeout_ms = 1000 * p.plan.timeout_s;
   const kinematics::IkSolver ik(chain, ikp);
-  const std::vector<JointVector> landing = ik.solve_all(c.pose, start, p.screen_ik_ms, p.plan.ik_patience);
-  if (landing.empty()) return why_unreachable(chain, c.pose, start, p.screen_ik_ms, p.plan.ik_patience, "landing pose");
+  const kinematics::IkSolutions found = ik.solve_all(c.pose, start, p.screen_ik_attempts, p.plan.ik_patience);
+  if (found.status == kinematics::IkStatus::timeout) return "timeout: the IK safety net stopped the search for the landing pose";
+  const std::vector<JointVector>& landing = found.solutions;
+  if (landing.empty()) return why_unreachable(chain, ikp, c.pose, start, p.screen_ik_attempts, p.plan.ik_patience, "landing pose");
   ContactAllowance at_contact = allow;
   at_contact.landing_surface = c.surface;
   CollisionReport first;
@@ -78,8 +83,10 @@ std::string screen_landing(const kinematics::RobotModel& robot, const CollisionC
   }
   if (!free) return "blocked: " + first.first + " at the landing pose";
   const Eigen::Isometry3d standoff = c.pose * Eigen::Translation3d(0, 0, p.plan.standoff);
-  if (ik.solve(standoff, landing.front()).status != kinematics::IkStatus::ok)
-    return why_unreachable(chain, standoff, landing.front(), p.screen_ik_ms, p.plan.ik_patience, "stand-off");
+  const kinematics::IkResult above = ik.solve(standoff, landing.front());
+  if (above.status == kinematics::IkStatus::timeout) return "timeout: the IK safety net stopped the search for the stand-off";
+  if (above.status != kinematics::IkStatus::ok)
+    return why_unreachable(chain, ikp, standoff, landing.front(), p.screen_ik_attempts, p.plan.ik_patience, "stand-off");
   return {};
 }
 
@@ -104,14 +111,14 @@ LandingChoice plan_landing(const kinematics::RobotModel& robot, const CollisionC
       ContactAllowance a = allow;
       a.landing_surface = candidates[i].surface;
       JumpPlan plan = plan_jump(robot, checker, start, candidates[i].pose, a, p.plan, seed + i);
-      if (plan.ok && !plan.dense_valid) o.reason = "blocked: the planned path fails the dense re-check";
-      if (plan.ok && o.reason.empty() && accept) o.reason = accept(i, plan);
-      if (plan.ok && o.reason.empty()) {
+      if (plan && !plan.dense_valid) o.reason = "blocked: the planned path fails the dense re-check";
+      if (plan && o.reason.empty() && accept) o.reason = accept(i, plan);
+      if (plan && o.reason.empty()) {
         o.status = LandingStatus::chosen;
         out.ok = true;
         out.chosen = static_cast<int>(i);
         out.plan = std::move(plan);
-      } else if (!plan.ok) {
+      } else if (!plan) {
         o.reason = plan.reason;
       }
     }

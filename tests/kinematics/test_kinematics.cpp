@@ -1,6 +1,8 @@
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <random>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -229,9 +231,7 @@ TEST(Kinematics, LinkPosesEndAtTheTip) {
 // FK(IK(FK(q))) = FK(q) to 1e-5, within limits, for both chains, from the mid-range seed.
 TEST(Ik, SolvesEveryReachablePoseOnBothChains) {
   for (const SerialChain* c : {&model().a_to_b, &model().b_to_a}) {
-    IkParams p;
-    p.time_limit_ms = 50;  // generous for a loaded CI machine; the benchmark holds 5 ms
-    const IkSolver solver(*c, p);
+    const IkSolver solver(*c);  // the default bound: 500 attempts
     std::mt19937_64 rng(11);
     SCOPED_TRACE(testing::Message() << "seed 11, chain from " << c->base());
     for (int i = 0; i < 300; ++i) {
@@ -260,11 +260,11 @@ TEST(Ik, NearestSolutionFirstAndAllDistinctSolutions) {
     const IkResult r = solver.solve(target, q);
     ASSERT_EQ(r.status, IkStatus::ok);
     EXPECT_LT((r.q - q).norm(), 1e-4);
-    const auto all = solver.solve_all(target, q, 30.0);
+    const auto all = solver.solve_all(target, q, 3000).solutions;
     ASSERT_FALSE(all.empty());
     // Stopping after 50 restarts without a new solution: the same restarts, cut short, so a subset
     // (the nearest solution included); rare solutions may be missed, counted below.
-    const auto quick = solver.solve_all(target, q, 30.0, 50);
+    const auto quick = solver.solve_all(target, q, 3000, 50).solutions;
     ASSERT_FALSE(quick.empty());
     EXPECT_LT((quick.front() - q).norm(), 1e-3);
     for (const auto& s : quick)
@@ -287,12 +287,14 @@ TEST(Ik, NearestSolutionFirstAndAllDistinctSolutions) {
 TEST(Ik, UnreachableAndBadTargets) {
   const SerialChain& c = model().a_to_b;
   IkParams p;
-  p.time_limit_ms = 2;
+  p.max_attempts = 40;
   const IkSolver solver(c, p);
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation() = Eigen::Vector3d(2.0, 0, 0);  // the arm is 0.83 m long
   const IkResult r = solver.solve(far, c.mid_range());
   EXPECT_EQ(r.status, IkStatus::unreachable);
+  EXPECT_EQ(r.attempts, 40);  // every attempt, however long they took
+  EXPECT_EQ(solver.solve_all(far, c.mid_range(), 40).status, IkStatus::unreachable);
   EXPECT_GT(r.error.position, 1.0);
   EXPECT_TRUE(c.within_limits(r.q));
   EXPECT_TRUE(r.reached.isApprox(c.forward(r.q)));
@@ -306,4 +308,50 @@ TEST(Ik, UnreachableAndBadTargets) {
   IkParams bad;
   bad.tolerance = -1;
   EXPECT_THROW(IkSolver(c, bad), core::ParameterError);
+}
+
+// The safety net is its own status, never a different answer: an unreachable target with a
+// timeout far shorter than its attempts take stops with `timeout`, not `unreachable`.
+TEST(Ik, TheWallClockSafetyNetReportsTimeout) {
+  const SerialChain& c = model().a_to_b;
+  IkParams p;
+  p.max_attempts = 1000000;
+  p.timeout_ms = 1e-3;
+  const IkSolver solver(c, p);
+  const Eigen::Isometry3d far(Eigen::Translation3d(2.0, 0, 0));
+  const IkResult r = solver.solve(far, c.mid_range());
+  EXPECT_EQ(r.status, IkStatus::timeout);
+  EXPECT_LT(r.attempts, p.max_attempts);
+  EXPECT_EQ(r.reason.rfind("timeout", 0), 0u) << r.reason;
+  EXPECT_EQ(solver.solve_all(far, c.mid_range(), 1000000).status, IkStatus::timeout);
+}
+
+// Same target and seed, same answer to the last bit, however long each attempt took: the search is
+// bounded by attempts, so a solve run while another thread keeps this process busy matches.
+TEST(Ik, SameInputSameAnswerBitForBit) {
+  const SerialChain& c = model().a_to_b;
+  const IkSolver solver(c);
+  std::mt19937_64 rng(13);
+  SCOPED_TRACE("seed 13");
+  std::vector<JointVector> targets_q;
+  for (int i = 0; i < 50; ++i) targets_q.push_back(random_q(c, rng));
+  auto run_all = [&] {
+    std::vector<JointVector> out;
+    for (const JointVector& q : targets_q) {
+      out.push_back(solver.solve(c.forward(q), c.mid_range()).q);
+      for (const JointVector& s : solver.solve_all(c.forward(q), c.mid_range(), 300, 50).solutions) out.push_back(s);
+    }
+    return out;
+  };
+  const std::vector<JointVector> first = run_all();
+  std::atomic<bool> stop = false;
+  std::thread busy([&] {
+    volatile double x = 0;
+    while (!stop) x = x + 1;
+  });
+  const std::vector<JointVector> loaded = run_all();
+  stop = true;
+  busy.join();
+  ASSERT_EQ(first.size(), loaded.size());
+  for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(first[i], loaded[i]) << i;
 }

@@ -38,7 +38,7 @@ TEST(JumpPlanner, FloorToWallLandsExactlyWithAValidTimedPath) {
   conv << -0.9, 0.0, -0.6, 0.5, 0.0, 0.0;
   planning::JumpPlanParams p;
   const planning::JumpPlan plan = planning::plan_jump(robot(), checker, conv, target, {"floor", "target"}, p, 3);
-  ASSERT_TRUE(plan.ok) << plan.reason;
+  ASSERT_TRUE(plan) << plan.reason;
   EXPECT_TRUE(plan.dense_valid);
   EXPECT_GT(plan.goal_candidates, 0);
   // It ends in contact, exactly at the target.
@@ -67,7 +67,7 @@ TEST(JumpPlanner, UnreachableTargetsAreReportedNotThrown) {
   conv << -0.9, 0.0, -0.6, 0.5, 0.0, 0.0;
   const Eigen::Isometry3d far(Eigen::Translation3d(2.0, 0, 0));
   const planning::JumpPlan plan = planning::plan_jump(robot(), checker, conv, far, {"floor", ""}, {}, 1);
-  EXPECT_FALSE(plan.ok);
+  EXPECT_FALSE(plan);
   EXPECT_NE(plan.reason.find("unreachable"), std::string::npos) << plan.reason;
   Eigen::Isometry3d nan = far;
   nan.translation().x() = std::nan("");
@@ -84,5 +84,5 @@ TEST(JumpPlanner, OursSolvesEveryQueryWithValidShorterPaths) {
   EXPECT_EQ(r["queries"].get<int>(), 12);
   EXPECT_DOUBLE_EQ(r["ours"]["success_rate"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(r["ours"]["valid_rate"].get<double>(), 1.0);
-  EXPECT_LT(r["ours"]["path_length_rad"].get<double>(), r["baseline"]["path_length_rad"].get<double>());
+  EXPECT_LT(r["ours"]["path_length_rad"].get<double>(), r["plain"]["path_length_rad"].get<double>());
 }

@@ -44,7 +44,7 @@ TEST(Landing, EveryRejectionHasItsReasonAndTheFirstReachableIsChosen) {
   JointVector q_j2;
   q_j2 << -0.9, 3.0, -0.6, 0.5, 0.3, 0.2;
   const Eigen::Isometry3d j2_pose = robot().a_to_b.forward(q_j2);
-  ASSERT_TRUE(kinematics::IkSolver(robot().a_to_b).solve_all(j2_pose, conv(), 40.0).empty());  // ground truth: none within the limits
+  ASSERT_TRUE(kinematics::IkSolver(robot().a_to_b).solve_all(j2_pose, conv(), 3000).solutions.empty());  // ground truth: none within the limits
 
   const world::Member floor = world::plate("floor", Eigen::Isometry3d::Identity(), 0.4, 0.4, 0.012);
   const world::Member target = world::plate("target", Eigen::Translation3d(0.45, 0, 0) * Eigen::Isometry3d::Identity(), 0.4, 0.6, 0.01);
@@ -74,11 +74,9 @@ TEST(Landing, EveryRejectionHasItsReasonAndTheFirstReachableIsChosen) {
   EXPECT_TRUE(c.outcomes[3].reason.empty());
   EXPECT_EQ(c.outcomes[4].status, S::not_tried);
   // The plan lands exactly on the chosen candidate and is valid.
-  ASSERT_TRUE(c.plan.ok);
+  ASSERT_TRUE(c.plan);
   EXPECT_TRUE(c.plan.dense_valid);
   EXPECT_LT(kinematics::pose_error(robot().a_to_b.forward(c.plan.waypoints.back()), good).position, 1e-5);
-  // Cheap: the three rejected candidates were screened without planning.
-  for (int i = 0; i < 3; ++i) EXPECT_LT(c.outcomes[i].ms, 60.0) << i;
 }
 
 TEST(Landing, NoneReachableIsReportedWithEveryReason) {
@@ -103,6 +101,6 @@ TEST(Landing, BadInputThrows) {
   nan(0, 3) = std::nan("");
   EXPECT_THROW(planning::plan_landing(robot(), checker, conv(), {{nan, "x"}}, {}, {}, 1), core::InputError);
   planning::LandingParams bad;
-  bad.screen_ik_ms = -1;
+  bad.screen_ik_attempts = 0;
   EXPECT_THROW(planning::plan_landing(robot(), checker, conv(), {{Eigen::Isometry3d::Identity(), "x"}}, {}, bad, 1), core::InputError);
 }

@@ -2,7 +2,10 @@
 // Planning the landing foot's motion for an inch-worm jump: goal states from IK of a stand-off
 // above the landing pose, RRT-Connect (OMPL) in joint space with FCL validity checking, shortcut
 // and smoothing with every state re-checked densely, a straight approach along the target's
-// normal, and a time parameterisation within the joint limits that starts and ends at rest.
+// normal, and a time parameterisation within the joint limits that starts and ends at rest. Every
+// search is bounded by counts and seeded (IK attempts, RRT-Connect iterations, OMPL's samplers and
+// simplifier): the same query and seed give the same plan at any load. A wall-clock timeout is only
+// an outer safety net, reported as its own status.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,21 +21,39 @@ class IkSolver;
 
 namespace ara::planning {
 
+/// Which planner: ours, or the baselines it is measured against.
+enum class JumpPlanner {
+  ours,               // several IK goals, coarse edge checks with a dense re-check, shortcut and B-spline smoothing
+  plain,              // plain OMPL RRT-Connect: its default resolution, one IK goal, no post-processing
+  plain_simplify_max  // the same, then OMPL's PathSimplifier::simplifyMax (MoveIt's default post-processing)
+};
+const char* to_string(JumpPlanner planner);
+
 struct JumpPlanParams {
   double standoff = 0.02;          // m, along the target's normal, where the approach starts
   int approach_steps = 10;         // IK poses along the approach
   double resolution = 0.005;       // rad, largest joint step between checked states (dense check)
   double planning_resolution = 0.02;  // rad, edge checks while planning; the result is re-checked at `resolution`
-  double time_budget_s = 1.0;      // for planning and smoothing together
-  double ik_budget_ms = 6.0;       // for the goal solutions (several distinct ones), at most
+  int ik_attempts = 300;           // IK attempts for the goal solutions (several distinct ones), at most
   int ik_patience = 50;            // IK restarts in a row without a new goal solution before it stops early
+  int max_planner_iterations = 20000;  // RRT-Connect's bound per solve (its termination-condition checks)
+  double timeout_s = 10.0;         // safety net only: planning still running after this stops with status timeout
   double max_velocity = 0.5;       // rad/s, every joint
   double max_acceleration = 1.0;   // rad/s^2, every joint
   double sample_period = 0.01;     // s, of the returned trajectory
-  bool smooth = true;              // shortcut and smooth (ours); the baseline does not
-  bool baseline = false;           // plain OMPL: its default resolution, one goal state, no smoothing
+  JumpPlanner planner = JumpPlanner::ours;
   void validate() const;
 };
+
+enum class JumpPlanStatus {
+  planned,        // a path to contact (see dense_valid for the 0.005 rad re-check)
+  invalid_input,  // the start configuration is in collision or outside the joint limits
+  unreachable,    // no IK solution for the stand-off above the target
+  blocked,        // IK solutions, but no collision-free stand-off with a straight approach
+  no_path,        // RRT-Connect found no path within its iterations
+  timeout,        // the safety net stopped IK or planning
+};
+const char* to_string(JumpPlanStatus status);
 
 struct TimedTrajectory {
   std::vector<double> t;                     // s
@@ -40,8 +61,9 @@ struct TimedTrajectory {
 };
 
 struct JumpPlan {
-  bool ok = false;
-  std::string reason;                             // when not ok
+  JumpPlanStatus status = JumpPlanStatus::no_path;
+  std::string reason;                             // when not planned
+  explicit operator bool() const { return status == JumpPlanStatus::planned; }
   std::vector<kinematics::JointVector> waypoints; // start ... stand-off, then the approach to contact
   std::size_t standoff_index = 0;                 // waypoints[standoff_index] is the stand-off, where the approach begins
   TimedTrajectory trajectory;
@@ -53,8 +75,8 @@ struct JumpPlan {
 
 /// Plans the moving foot (the one that is not the checker's base: foot B on the chain A to B, or
 /// foot A on the reversed chain) from `start` to land at `target` (T_base_foot, z = the target
-/// surface's outward normal). Never throws for unreachable or blocked targets (ok = false with the
-/// reason); throws InputError for non-finite input.
+/// surface's outward normal). Never throws for unreachable or blocked targets (the status and the
+/// reason say why); throws InputError for non-finite input.
 JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& checker, const kinematics::JointVector& start,
                    const Eigen::Isometry3d& target, const ContactAllowance& allow, const JumpPlanParams& params, std::uint64_t seed);
 

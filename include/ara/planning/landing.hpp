@@ -41,7 +41,7 @@ struct LandingChoice {
 
 struct LandingParams {
   JumpPlanParams plan;          // for each candidate that passes the screen
-  double screen_ik_ms = 2.0;    // IK budget of each screening solve (landing pose, stand-off)
+  int screen_ik_attempts = 100;  // IK attempts of each screening solve (landing pose, stand-off)
   void validate() const;
 };
 
