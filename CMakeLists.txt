@@ -47,6 +47,7 @@ add_subdirectory(src/planning)
 add_subdirectory(src/inspection)
 add_subdirectory(bench)
 add_subdirectory(apps/ara)
+include(cmake/ara_install.cmake)  # the data layout, install rules, the exported package ara::
 
 if(ARA_BUILD_TESTS)
   find_package(GTest REQUIRED)
