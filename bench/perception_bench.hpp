@@ -13,7 +13,7 @@ struct PerceptionBenchOptions {
   std::uint64_t seed = 1;
   int repeats = 5;          // timed runs per frame (the median is taken over all runs)
   int frames = 12;          // frames taken from the scene suite
-  std::string robot_yaml = "config/robot.yaml";
+  std::string robot_yaml;   // robot facts: the camera mount (config/robot.yaml)
   perception::SwitchingParams params;
 };
 

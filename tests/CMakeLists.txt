@@ -4,6 +4,10 @@ ara_test(world SOURCES world/test_world_file.cpp world/test_builders.cpp world/t
   DEPS opencv_aruco opencv_imgproc opencv_core)
 target_include_directories(test_world SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_cli.sh $<TARGET_FILE:ara> ${PROJECT_SOURCE_DIR})
+# cmake --install into a temporary prefix: the installed ara from / with its default data, and a user
+# project built against find_package(ara).
+add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_install.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${CMAKE_CXX_COMPILER})
+set_tests_properties(install PROPERTIES PROCESSORS 2)
 ara_test(perception SOURCES perception/test_paper_area.cpp perception/test_pipeline.cpp perception/test_scenes.cpp
   DEPS ara::bench ara::world)
 ara_test(kinematics SOURCES kinematics/test_kinematics.cpp)

@@ -30,14 +30,16 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
 
   auto popts = std::make_shared<bench::PerceptionBenchOptions>();
   auto config = std::make_shared<std::string>();
+  auto probot = std::make_shared<DataFile>(kRobotFacts);
   CLI::App* perception = bench->add_subcommand("perception", "ours vs the PCL pipeline on the same 640x480 frames, one core");
   perception->add_option("--seed", popts->seed, "scene and noise seed")->capture_default_str();
   perception->add_option("--frames", popts->frames, "frames from the scene suite")->capture_default_str()->check(CLI::Range(1, 1000));
   perception->add_option("--repeats", popts->repeats, "timed runs per frame")->capture_default_str()->check(CLI::Range(1, 1000));
   perception->add_option("--config", *config, "perception parameters (YAML)");
-  perception->add_option("--robot", popts->robot_yaml, "robot facts: the camera mount (YAML)")->capture_default_str();
-  perception->callback([popts, config, &out, &run] {
-    run = [popts, config, &out] {
+  add_data_option(*perception, "--robot", *probot, "robot facts: the camera mount (YAML)");
+  perception->callback([popts, config, probot, &out, &run] {
+    run = [popts, config, probot, &out] {
+      popts->robot_yaml = probot->path();
       if (!config->empty()) popts->params = perception::SwitchingParams::load(*config);
       const nlohmann::json r = bench::bench_perception(*popts);
       out.emit(r, fmt::format("perception: PCL PassThrough+VoxelGrid+SACSegmentation {:.2f} ms, ours {:.2f} ms (ratio {:.1f}x); "
@@ -66,12 +68,14 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   });
 
   auto jopts = std::make_shared<bench::JumpBenchOptions>();
+  auto jurdf = std::make_shared<DataFile>(kRobotModel);
   CLI::App* jump = bench->add_subcommand("jump", "jump planning: ours vs plain OMPL RRT-Connect on the same feasible queries");
   jump->add_option("--count", jopts->count, "queries")->capture_default_str()->check(CLI::Range(1, 100000));
   jump->add_option("--seed", jopts->seed, "query seed")->capture_default_str();
-  jump->add_option("--urdf", jopts->urdf, "robot model")->capture_default_str();
-  jump->callback([jopts, &out, &run] {
-    run = [jopts, &out] {
+  add_data_option(*jump, "--urdf", *jurdf, "robot model");
+  jump->callback([jopts, jurdf, &out, &run] {
+    run = [jopts, jurdf, &out] {
+      jopts->urdf = jurdf->path();
       const nlohmann::json r = bench::bench_jump(*jopts);
       std::string human = fmt::format("jump, {} queries:\n", r["queries"].get<int>());
       for (const char* m : {"ours", "baseline"})
@@ -83,14 +87,16 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   });
 
   auto iopts = std::make_shared<bench::IkBenchOptions>();
+  auto iurdf = std::make_shared<DataFile>(kRobotModel);
   CLI::App* ik = bench->add_subcommand("ik", "TRAC-IK protocol: ours vs KDL NR_JL on FK poses of random joint vectors");
   ik->add_option("--count", iopts->count, "queries")->capture_default_str()->check(CLI::Range(1, 10000000));
   ik->add_option("--seed", iopts->seed, "joint-vector seed")->capture_default_str();
   ik->add_option("--time-limit-ms", iopts->time_limit_ms, "per query")->capture_default_str()->check(CLI::Range(0.01, 1000.0));
   ik->add_option("--standing", iopts->standing, "a: chain from foot A, b: the reversed chain")->capture_default_str();
-  ik->add_option("--urdf", iopts->urdf, "robot model")->capture_default_str();
-  ik->callback([iopts, &out, &run] {
-    run = [iopts, &out] {
+  add_data_option(*ik, "--urdf", *iurdf, "robot model");
+  ik->callback([iopts, iurdf, &out, &run] {
+    run = [iopts, iurdf, &out] {
+      iopts->urdf = iurdf->path();
       const nlohmann::json r = bench::bench_ik(*iopts);
       std::string human = fmt::format("ik, {} queries, standing foot {}, {} ms limit, tolerance {}:\n", iopts->count, iopts->standing,
                                       iopts->time_limit_ms, iopts->tolerance);

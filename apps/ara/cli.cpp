@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "ara/core/data_dir.hpp"
 #include "ara/core/error.hpp"
 #include "ara/core/log.hpp"
 #include "ara/core/pose.hpp"
@@ -16,6 +17,12 @@ void Output::emit(const nlohmann::json& result, const std::string& human) const 
     std::cout << result.dump() << std::endl;
   else
     std::cerr << human << std::endl;
+}
+
+std::string DataFile::path() const { return given.empty() ? core::data_path(name) : given; }
+
+CLI::Option* add_data_option(CLI::App& app, const std::string& name, DataFile& file, const std::string& help) {
+  return app.add_option(name, file.given, help + " (default: the shipped " + file.name + ")")->type_name("FILE");
 }
 
 CLI::Option* add_pose_option(CLI::App& app, const std::string& name, std::vector<double>& values,

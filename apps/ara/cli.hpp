@@ -3,6 +3,7 @@
 // that prints JSON on stdout (with --json) or a human summary on stderr.
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -35,6 +36,24 @@ const std::vector<std::string>& inspection_verbs();
 
 /// The programs' main: global flags, the verbs `add_verbs` registers, parsing and exit codes.
 int run_program(int argc, char** argv, const std::function<void(CLI::App&, Output&, std::function<void()>&)>& add_verbs);
+
+/// The shipped data files that options default to, relative to the data directory (core::data_path).
+inline constexpr const char* kRobotModel = "models/ara.urdf";
+inline constexpr const char* kRobotFacts = "config/robot.yaml";
+inline constexpr const char* kSegModel = "models/segnet.pt";
+
+/// A data-file option (`--urdf`, `--robot`, `--model`): the path the user gave, relative to the working
+/// directory as usual, or else the shipped file `name`, found from the program, not the working directory.
+struct DataFile {
+  explicit DataFile(std::string shipped) : name(std::move(shipped)) {}
+  std::string name;   // the shipped default, e.g. kRobotModel
+  std::string given;  // the option's value; empty when not given
+  /// `given`, or core::data_path(name) (throws InputError naming every place looked).
+  std::string path() const;
+};
+
+/// Adds `--NAME FILE` that fills `file.given`; the help names the shipped default.
+CLI::Option* add_data_option(CLI::App& app, const std::string& name, DataFile& file, const std::string& help);
 
 /// Adds a `--NAME x y z qx qy qz qw` option that fills `values`.
 CLI::Option* add_pose_option(CLI::App& app, const std::string& name, std::vector<double>& values,

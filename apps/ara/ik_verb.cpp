@@ -16,7 +16,7 @@ struct IkArgs {
   std::string standing = "a";
   std::vector<double> seed;
   bool all = false;
-  std::string urdf = "models/ara.urdf";
+  DataFile urdf{kRobotModel};
   double time_limit_ms = 5.0;
 };
 
@@ -36,7 +36,7 @@ void add_ik_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   cmd->add_option("--standing", a->standing, "standing foot: a (move foot B) or b (move foot A)")->capture_default_str();
   cmd->add_option("--seed", a->seed, "seed joint vector j1..j6 (rad); default mid-range")->expected(6)->type_name("Q1 .. Q6");
   cmd->add_flag("--all", a->all, "all distinct solutions, nearest to the seed first");
-  cmd->add_option("--urdf", a->urdf, "robot model")->capture_default_str();
+  add_data_option(*cmd, "--urdf", a->urdf, "robot model");
   cmd->add_option("--time-limit-ms", a->time_limit_ms, "per solve (x8 with --all)")->capture_default_str();
   cmd->callback([a, &out, &run] {
     run = [a, &out] {
@@ -46,7 +46,7 @@ void add_ik_verb(CLI::App& app, Output& out, std::function<void()>& run) {
         throw core::InputError(fmt::format("ik: the target quaternion ({}, {}, {}, {}) has norm {:.9f}, not 1", quat[0], quat[1],
                                            quat[2], quat[3], quat.norm()));
       const Eigen::Isometry3d target = core::pose_from_7(a->target);  // rejects NaN
-      const kinematics::RobotModel model = kinematics::load_robot_model(a->urdf);
+      const kinematics::RobotModel model = kinematics::load_robot_model(a->urdf.path());
       const kinematics::SerialChain& chain = a->standing == "a" ? model.a_to_b : model.b_to_a;
       kinematics::JointVector seed = chain.mid_range();
       if (!a->seed.empty()) seed = Eigen::Map<const kinematics::JointVector>(a->seed.data());
@@ -83,17 +83,17 @@ void add_ik_verb(CLI::App& app, Output& out, std::function<void()>& run) {
 void add_fk_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   auto q = std::make_shared<std::vector<double>>();
   auto standing = std::make_shared<std::string>("a");
-  auto urdf = std::make_shared<std::string>("models/ara.urdf");
+  auto urdf = std::make_shared<DataFile>(kRobotModel);
   CLI::App* cmd = app.add_subcommand("fk", "forward kinematics: the moving foot's pose in the standing foot's frame");
   cmd->add_option("--q", *q, "joint vector j1..j6 (rad)")->expected(6)->required()->type_name("Q1 .. Q6");
   cmd->add_option("--standing", *standing, "standing foot: a or b")->capture_default_str();
-  cmd->add_option("--urdf", *urdf, "robot model")->capture_default_str();
+  add_data_option(*cmd, "--urdf", *urdf, "robot model");
   cmd->callback([q, standing, urdf, &out, &run] {
     run = [q, standing, urdf, &out] {
       if (*standing != "a" && *standing != "b") throw core::InputError("fk: --standing must be a or b, got '" + *standing + "'");
       const kinematics::JointVector v = Eigen::Map<const kinematics::JointVector>(q->data());
       if (!v.allFinite()) throw core::InputError("fk: the joint vector is not finite");
-      const kinematics::RobotModel model = kinematics::load_robot_model(*urdf);
+      const kinematics::RobotModel model = kinematics::load_robot_model(urdf->path());
       const kinematics::SerialChain& chain = *standing == "a" ? model.a_to_b : model.b_to_a;
       const auto p = core::to_7(chain.forward(v));
       out.emit({{"pose", std::vector<double>(p.data(), p.data() + 7)}, {"within_limits", chain.within_limits(v)}},

@@ -14,8 +14,6 @@
 
 namespace ara::app {
 namespace {
-constexpr const char* kDefaultModel = "models/segnet.pt";
-
 void add_threads_option(CLI::App& cmd, int& threads) {
   cmd.add_option("--threads", threads, "CPU threads (0: one per hardware thread)")->capture_default_str()->check(CLI::Range(0, 256));
 }
@@ -107,18 +105,19 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
 
   // ara eval-seg
   struct EvalArgs {
-    std::string model = kDefaultModel, data;
+    std::string data;
+    DataFile model{kSegModel};
     int threads = 0;
   };
   auto e = std::make_shared<EvalArgs>();
   CLI::App* eval = app.add_subcommand("eval-seg", "score a segmentation model on DIR/images and DIR/masks (defect class)");
-  eval->add_option("--model", e->model, "model file")->capture_default_str();
+  add_data_option(*eval, "--model", e->model, "model file");
   eval->add_option("--data", e->data, "data set directory")->required();
   add_threads_option(*eval, e->threads);
   eval->callback([e, &out, &run] {
     run = [e, &out] {
       inspection::set_inference_threads(e->threads);
-      const inspection::Segmenter model = inspection::Segmenter::load(e->model);
+      const inspection::Segmenter model = inspection::Segmenter::load(e->model.path());
       const inspection::SegEvaluation r = inspection::evaluate(model, inspection::read_seg_dataset(e->data));
       out.emit({{"iou", r.iou}, {"f1", r.f1}, {"precision", r.precision}, {"recall", r.recall}, {"images", r.images}, {"median_ms", r.median_ms}},
                fmt::format("{} images: IoU {:.4f}, F1 {:.4f}, precision {:.4f}, recall {:.4f} (defect class)", r.images, r.iou, r.f1,
@@ -129,7 +128,8 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
   // ara segment
   struct SegArgs {
     std::vector<std::string> images;
-    std::string model = kDefaultModel, out;
+    DataFile model{kSegModel};
+    std::string out;
     bool overlay = false;
     double threshold = 0.5;
     int threads = 0;
@@ -137,7 +137,7 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
   auto s = std::make_shared<SegArgs>();
   CLI::App* seg = app.add_subcommand("segment", "segment images into defect and healthy steel: writes OUT/NAME_mask.png");
   seg->add_option("images", s->images, "colour images (PNG/JPEG)")->required();
-  seg->add_option("--model", s->model, "model file")->capture_default_str();
+  add_data_option(*seg, "--model", s->model, "model file");
   seg->add_option("--out", s->out, "output directory")->required();
   seg->add_flag("--overlay", s->overlay, "also write OUT/NAME_overlay.png");
   seg->add_option("--threshold", s->threshold, "defect probability threshold")->capture_default_str()->check(CLI::Range(0.0, 1.0));
@@ -145,7 +145,7 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
   seg->callback([s, &out, &run] {
     run = [s, &out] {
       inspection::set_inference_threads(s->threads);
-      const inspection::Segmenter model = inspection::Segmenter::load(s->model);
+      const inspection::Segmenter model = inspection::Segmenter::load(s->model.path());
       std::error_code ec;
       std::filesystem::create_directories(s->out, ec);
       if (ec) throw core::InputError(fmt::format("{}: cannot create the output directory: {}", s->out, ec.message()));
@@ -165,14 +165,15 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
 
   // ara defect-map
   struct MapArgs {
-    std::string world, model = kDefaultModel;
+    std::string world;
+    DataFile model{kSegModel};
     bench::DefectMapOptions o;
     int threads = 0;
   };
   auto m = std::make_shared<MapArgs>();
   CLI::App* map = app.add_subcommand("defect-map", "inspect every member of a world: corrosion map per member vs the ground truth");
   map->add_option("--world", m->world, "world file (YAML)")->required();
-  map->add_option("--model", m->model, "model file")->capture_default_str();
+  add_data_option(*map, "--model", m->model, "model file");
   map->add_option("--out", m->o.out_dir, "directory for MEMBER_map.png and MEMBER_truth.png");
   map->add_option("--cell", m->o.cell, "map cell (m)")->capture_default_str()->check(CLI::Range(0.001, 0.1));
   map->add_option("--distance", m->o.distance, "camera distance from the surface (m)")->capture_default_str()->check(CLI::Range(0.2, 2.0));
@@ -182,7 +183,7 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
   map->callback([m, &out, &run] {
     run = [m, &out] {
       inspection::set_inference_threads(m->threads);
-      const inspection::Segmenter model = inspection::Segmenter::load(m->model);
+      const inspection::Segmenter model = inspection::Segmenter::load(m->model.path());
       const nlohmann::json r = bench::defect_maps(world::load_world(m->world), model, m->o);
       std::string human;
       for (const auto& x : r["members"])
@@ -196,13 +197,14 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
 
   // ara bench segment (the bench verb is registered before this one)
   auto b = std::make_shared<bench::SegBenchOptions>();
-  b->model = kDefaultModel;
+  auto bmodel = std::make_shared<DataFile>(kSegModel);
   CLI::App* bench = app.get_subcommand("bench")->add_subcommand("segment", "median inference time per 320x240 image with the shipped model");
-  bench->add_option("--model", b->model, "model file")->capture_default_str();
+  add_data_option(*bench, "--model", *bmodel, "model file");
   bench->add_option("--frames", b->frames, "timed images")->capture_default_str()->check(CLI::Range(1, 100000));
   add_threads_option(*bench, b->threads);
-  bench->callback([b, &out, &run] {
-    run = [b, &out] {
+  bench->callback([b, bmodel, &out, &run] {
+    run = [b, bmodel, &out] {
+      b->model = bmodel->path();
       const nlohmann::json r = bench::bench_segment(*b);
       out.emit(r, fmt::format("segment: median {:.1f} ms per {}x{} image ({:.1f} images/s), {} threads, {} parameters ({})",
                               r["median_ms"].get<double>(), r["width"].get<int>(), r["height"].get<int>(), r["images_per_s"].get<double>(),

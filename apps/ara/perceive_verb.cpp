@@ -90,17 +90,17 @@ void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
 
   auto e = std::make_shared<bench::EvalOptions>();
   auto config = std::make_shared<std::string>();
-  auto robot = std::make_shared<std::string>("config/robot.yaml");
+  auto robot = std::make_shared<DataFile>(kRobotFacts);
   CLI::App* eval = app.add_subcommand("eval", "accuracy against ground truth");
   eval->require_subcommand(1);
   CLI::App* ep = eval->add_subcommand("perception", "ours and the paper's method over the seeded scene suite");
   ep->add_option("--seed", e->seed, "scene and noise seed")->capture_default_str();
   ep->add_option("--config", *config, "perception parameters (YAML)");
-  ep->add_option("--robot", *robot, "robot facts: the camera mount (YAML)")->capture_default_str();
+  add_data_option(*ep, "--robot", *robot, "robot facts: the camera mount (YAML)");
   ep->callback([e, config, robot, &out, &run] {
     run = [e, config, robot, &out] {
       if (!config->empty()) e->params = perception::SwitchingParams::load(*config);
-      e->robot_yaml = *robot;
+      e->robot_yaml = robot->path();
       const nlohmann::json r = bench::summarise(bench::evaluate_scenes(*e));
       std::string human = fmt::format("{} scenes (seed {})\n", r["scenes"].get<int>(), e->seed);
       for (const char* m : {"ours", "paper"})

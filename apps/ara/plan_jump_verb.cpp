@@ -23,7 +23,8 @@ nlohmann::json samples(const planning::TimedTrajectory& tr, double t0) {
 
 void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   struct Args {
-    std::string world, urdf = "models/ara.urdf", viz;
+    std::string world, viz;
+    DataFile urdf{kRobotModel};
     std::vector<double> standing, targets;
     std::uint64_t seed = 1;
   };
@@ -35,7 +36,7 @@ void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) 
                   "a candidate landing pose of foot B in the world (z = the surface's outward normal); repeat it for several, in preference order")
       ->required()
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  cmd->add_option("--urdf", a->urdf, "robot model")->capture_default_str();
+  add_data_option(*cmd, "--urdf", a->urdf, "robot model");
   cmd->add_option("--seed", a->seed, "planner seed")->capture_default_str();
   cmd->add_option("--viz", a->viz, "draw the jump (PNG)");
   cmd->callback([a, &out, &run] {
@@ -44,7 +45,7 @@ void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) 
         throw core::InputError(fmt::format("plan-jump: --target takes 7 numbers each (X Y Z QX QY QZ QW), got {} in all", a->targets.size()));
       const world::World w = world::load_world(a->world);
       const Eigen::Isometry3d T_world_base = core::pose_from_7(a->standing);
-      const kinematics::RobotModel robot = kinematics::load_robot_model(a->urdf);
+      const kinematics::RobotModel robot = kinematics::load_robot_model(a->urdf.path());
       const Eigen::Isometry3d T_base_world = T_world_base.inverse();
       std::vector<planning::Mesh> env;
       std::string standing_surface;

@@ -62,7 +62,7 @@ expect perceive-truncated 2 "truncated" -- "$ara" perceive "$tmp/trunc.pcd" --ex
 printf '# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA ascii\n' > "$tmp/empty.pcd"
 expect perceive-empty 0 '"mode":"none"' -- "$ara" --json perceive "$tmp/empty.pcd" --extrinsics $ex
 expect perceive-config-bad 2 "missing required key .perception." -- "$ara" perceive "$tmp/step.pcd" --extrinsics $ex --config "$src/config/camera.yaml"
-expect eval 0 '"decision_accuracy"' -- "$ara" --json eval perception --robot "$src/config/robot.yaml"
+expect eval 0 '"decision_accuracy"' -- env -C / "$ara" --json eval perception  # the default --robot, found from the program
 expect bench-perception 0 '"ratio"' -- "$ara" --json bench perception --frames 2 --repeats 1 --robot "$src/config/robot.yaml"
 
 # ara fk / ik: a pose from FK is solved back; bad targets are refused.
@@ -128,8 +128,8 @@ expect train-resume 0 '"epoch":2' -- "$ara" --json train --data "$tmp/seg" --epo
 expect train-resume-other-seed 2 "another seed or data set" -- "$ara" train --data "$tmp/seg" --epochs 1 --width 2 --out "$tmp/m3.pt" --resume "$tmp/m.pt.ckpt" --seed 9 --threads 1
 expect train-bad-lr 2 "learning_rate" -- "$ara" train --data "$tmp/seg" --epochs 1 --lr -1 --out "$tmp/m3.pt"
 expect eval-seg 0 '"images":4' -- "$ara" --json eval-seg --model "$tmp/m.pt" --data "$tmp/seg" --threads 1
-expect eval-seg-shipped 0 '"iou":0.9' -- "$ara" --json eval-seg --model "$model" --data "$tmp/seg" --threads 1
-expect segment 0 '"defect_fraction":' -- "$ara" --json segment "$tmp/seg/images/s5_00001.png" --model "$model" --out "$tmp/segout" --overlay --threads 1
+expect eval-seg-shipped 0 '"iou":0.9' -- env -C / "$ara" --json eval-seg --data "$tmp/seg" --threads 1
+expect segment 0 '"defect_fraction":' -- env -C / "$ara" --json segment "$tmp/seg/images/s5_00001.png" --out "$tmp/segout" --overlay --threads 1
 [ -s "$tmp/segout/s5_00001_mask.png" ] && [ -s "$tmp/segout/s5_00001_overlay.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL segment wrote no mask/overlay"; }
 printf 'not a model\n' > "$tmp/bad.pt"
 expect segment-bad-model 2 "not a model file" -- "$ara" segment "$tmp/seg/images/s5_00001.png" --model "$tmp/bad.pt" --out "$tmp/segout"
@@ -138,12 +138,25 @@ expect segment-no-image 2 "unreadable image" -- "$ara" segment "$tmp/none.png" -
 mkdir -p "$tmp/seg2" && cp -r "$tmp/seg/images" "$tmp/seg/masks" "$tmp/seg2/" && rm "$tmp/seg2/images/s5_00000.png" "$tmp/seg2/masks/s5_00000.png"
 rm "$tmp/seg/masks/s5_00002.png"
 expect eval-seg-missing-mask 2 "image without a mask" -- "$ara" eval-seg --model "$model" --data "$tmp/seg"
-expect defect-map 0 '"true_fraction":0.25' -- "$ara" --json defect-map --world "$src/worlds/two_slabs.yaml" --model "$model" --out "$tmp/maps" --threads 1
+expect defect-map 0 '"true_fraction":0.25' -- env -C / "$ara" --json defect-map --world "$src/worlds/two_slabs.yaml" --out "$tmp/maps" --threads 1
 [ -s "$tmp/maps/floor_slab_map.png" ] && [ -s "$tmp/maps/wall_slab_truth.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL defect-map wrote no maps"; }
 expect log-level-before-verb 0 '"images":3' -- "$ara" --log-level warn --json eval-seg --model "$model" --data "$tmp/seg2" --threads 1
 cp "$ara" "$tmp/ara-alone"
 expect no-ara-inspection 1 "cannot run" -- "$tmp/ara-alone" train --data "$tmp/seg" --out "$tmp/x.pt"
-expect bench-segment 0 '"threads":1' -- "$ara" --json bench segment --model "$model" --frames 2 --threads 1
+expect bench-segment 0 '"threads":1' -- env -C / "$ara" --json bench segment --frames 2 --threads 1
+
+# Defaults found from the program (build/share/ara), not the working directory: every verb with a
+# default data file runs from / (eval and the inspection verbs above, these); a path given on the
+# command line stays relative to the working directory.
+expect default-fk 0 '"pose":\[' -- env -C / "$ara" --json fk --q 0 0 0 0 0 0
+expect default-ik 0 '"status":"ok"' -- env -C / "$ara" --json ik --target $pose
+expect default-plan-jump 0 '"status":"ok"' -- env -C / "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5
+expect default-bench-jump 0 '"ours":{' -- env -C / "$ara" --json bench jump --count 2
+expect default-bench-ik 0 '"kdl_restarts"' -- env -C / "$ara" --json bench ik --count 20
+expect default-bench-perception 0 '"ratio"' -- env -C / "$ara" --json bench perception --frames 1 --repeats 1
+expect explicit-relative 2 "models/ara.urdf: cannot open" -- env -C / "$ara" fk --q 0 0 0 0 0 0 --urdf models/ara.urdf
+expect explicit-relative-ok 0 '"pose":\[' -- env -C "$src" "$ara" --json fk --q 0 0 0 0 0 0 --urdf models/ara.urdf
+expect data-dir-override 2 "models/ara.urdf: no such data file; looked at $tmp/none/models/ara.urdf" -- env -C / ARA_DATA_DIR="$tmp/none" "$ara" fk --q 0 0 0 0 0 0
 
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
