@@ -24,6 +24,18 @@ expect() {  # expect NAME WANT_RC GREP_PATTERN(stdout+stderr) -- command...
   fi
 }
 
+expect_jq() {  # expect_jq NAME JQ_FILTER JSON_FILE: the filter holds (jq -e) on the file's JSON
+  if jq -e "$2" "$3" >/dev/null 2>&1; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "FAIL $1: $2 does not hold on:"
+    head -c 600 "$3"
+    echo
+  fi
+}
+abs='def abs: if . < 0 then -. else . end;'  # jq 1.6 has no abs
+
 expect version 0 "ara 0.1.0" -- "$ara" --version
 expect json-after-verb 0 '"pose":\[' -- "$ara" fk --q 0 0 0 0 0 0 --json --urdf "$src/models/ara.urdf"
 expect help 0 "render" -- "$ara" --help
@@ -67,8 +79,19 @@ expect bench-perception 0 '"ratio"' -- "$ara" --json bench perception --frames 2
 
 # ara fk / ik: a pose from FK is solved back; bad targets are refused.
 pose="-0.15470731589246356 -0.12249845916984514 0.6705426906980586 -0.7778572772561528 -0.2899242910410039 -0.5505785183760715 0.08800714054453694"
-expect fk 0 '"pose":\[-0.1547' -- "$ara" --json fk --q 0.1 0.2 -0.3 0.4 0.5 -0.6 --urdf "$src/models/ara.urdf"
-expect ik-ok 0 '"status":"ok"' -- "$ara" --json ik --target $pose --urdf "$src/models/ara.urdf"
+# At q = 0 foot B is at (-0.1550484, 0, 0.7123309), turned Ry(-0.785839) Rx(pi), quaternion
+# (cos(-0.3929195), 0, -sin(-0.3929195), 0) = (0.9237952, 0, 0.3828871, 0) up to sign: models/ara.urdf's
+# offsets and fixed pitches added up by hand (test_kinematics.cpp, ForwardAtPosesWorkedOutOnPaper).
+"$ara" --json fk --q 0 0 0 0 0 0 --urdf "$src/models/ara.urdf" >"$tmp/fk0.json" 2>/dev/null
+expect_jq fk "$abs"' .pose as $p | [$p[0] + 0.1550484, $p[1], $p[2] - 0.7123309, ($p[3] | abs) - 0.9237952, $p[4],
+  ($p[5] | abs) - 0.3828871, $p[6]] | map(abs) | max < 1e-6 and $p[3] * $p[5] > 0' "$tmp/fk0.json"
+# IK's answer, put through FK, is the target (position to 1e-5 m, the quaternions equal up to sign).
+"$ara" --json ik --target $pose --urdf "$src/models/ara.urdf" >"$tmp/ik.json" 2>/dev/null
+expect_jq ik-ok '.status == "ok"' "$tmp/ik.json"
+"$ara" --json fk --q $(jq -r '.solutions[0].q | map(tostring) | join(" ")' "$tmp/ik.json" 2>/dev/null) --urdf "$src/models/ara.urdf" >"$tmp/ik_fk.json" 2>/dev/null
+target_json="[${pose// /,}]"
+expect_jq ik-ok-fk "$abs"' .pose as $p | '"$target_json"' as $t | ([range(3)] | map($p[.] - $t[.]) | map(. * .) | add | sqrt) < 1e-5
+  and ([range(3; 7)] | map($p[.] * $t[.]) | add | abs) > 1 - 1e-9' "$tmp/ik_fk.json"
 expect ik-all 0 '"solutions":\[{' -- "$ara" --json ik --target $pose --all --urdf "$src/models/ara.urdf"
 expect ik-unreachable 0 '"status":"unreachable"' -- "$ara" --json ik --target 2 0 0 0 0 0 1 --urdf "$src/models/ara.urdf"
 expect ik-non-unit 2 "not 1" -- "$ara" ik --target 0.3 0 0.2 0 0 0 2 --urdf "$src/models/ara.urdf"
@@ -82,6 +105,10 @@ expect marker-map 0 "2 members" -- "$ara" world --world "$src/worlds/two_slabs.y
 "$ara" render --world "$src/worlds/two_slabs.yaml" --view robot_floor --out "$tmp/f.pcd" --rgb "$tmp/f.png" 2>/dev/null
 expect localize-ok 0 '"status":"ok"' -- "$ara" --json localize "$tmp/f.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
 expect localize-pose 0 '"base_pose":{"orientation_xyzw":\[' -- "$ara" --json localize "$tmp/f.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
+# robot_floor puts the base at the world's origin facing +x (worlds/two_slabs.yaml), $ex is its mount:
+# the pose within the 5 mm and 1 deg of docs/localization.md's goal (|qw| >= cos(0.5 deg) = 0.999962).
+"$ara" --json localize "$tmp/f.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex >"$tmp/loc.json" 2>/dev/null
+expect_jq localize-truth "$abs"' .base_pose | (.position | map(. * .) | add | sqrt) < 0.005 and (.orientation_xyzw[3] | abs) >= 0.999962' "$tmp/loc.json"
 "$ara" render --world "$src/worlds/two_slabs.yaml" --view robot_wall --out "$tmp/w.pcd" --rgb "$tmp/w.png" 2>/dev/null
 expect localize-none 0 '"status":"no_marker"' -- "$ara" --json localize "$tmp/w.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
 expect localize-bad-intrinsics 2 "fx" -- "$ara" localize "$tmp/f.png" --intrinsics -1 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
@@ -103,14 +130,28 @@ expect magnet-bad 2 "unknown magnet mode 'half'" -- "$ara" control magnet --from
 expect plan-jump 0 '"status":"ok"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-phases 0 '"phases":\["mobile","securing_standing"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-off 2 "not on any member" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0.3 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
-expect plan-jump-unreachable 0 '"status":"failed"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.05 0 0 0 0 0 1 --target 0.8 -0.2 0.55 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+# Unreachable: foot B's sole at (0.8, -0.25, 0.58) on the wall puts j6 0.163 m off the wall, at
+# (0.637, -0.25, 0.58); j1 is 0.163 m above foot A's sole, at (0.45, 0, 0.163): 0.521 m apart, more
+# than the 0.500 m of links between them (0.089 + 0.085 + 0.15212 + 0.085 + 0.089). No IK reaches it.
+"$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf" >"$tmp/unreachable.json" 2>/dev/null
+expect_jq plan-jump-unreachable '.status == "failed" and .landed == -1 and (.landing | length) == 1
+  and (.landing[0].reason | startswith("unreachable: no IK solution for the landing pose"))' "$tmp/unreachable.json"
 # Several targets: the unreachable first one is rejected with its reason, the second is landed on; the phases come from the executor.
 expect plan-jump-two 0 '"landed":1' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-reason 0 '"status":"rejected"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-follower 0 '"name":"follower"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-done 0 '"to_mobile","done"\]' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-none 0 '"final_phase":"holding"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
-expect plan-jump-no-room 0 "mobile configuration" -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.05 0 0 0 0 0 1 --target 0.8 -0.2 0.55 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+# No room for the follower: the mobile configuration puts foot A 0.30 m behind foot B along foot B's
+# x, which the target's quaternion turns to the world's +y; landing at y = -0.12 (foot B's footprint,
+# 0.28 m along y, is on the wall: y in [-0.26, 0.02]) leaves foot A's place at y = -0.42, beyond the
+# wall's edge at y = -0.3.
+"$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.12 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf" >"$tmp/no_room.json" 2>/dev/null
+expect_jq plan-jump-no-room '.status == "failed" and .landed == -1
+  and (.landing[0].reason | test("^the follower.s place \\(-0\\.30, -?0\\.00\\) in the landing foot.s frame is not on .wall_slab.$"))' "$tmp/no_room.json"
+# No room for the standing foot's own mobile configuration: with foot A at x = 0.05, foot B's place
+# 0.30 m behind it is at x = -0.25, off the floor slab (x in [0, 0.8]); the jump never starts.
+expect plan-jump-no-room-standing 0 "foot B's place in the mobile configuration (-0.30, 0.00) is not on 'floor_slab'" -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.05 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-target-count 2 "7 numbers each" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 --urdf "$src/models/ara.urdf"
 expect plan-jump-target-off 2 "target 1 is not on any member" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --target 0.5 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-target-nan 2 "not finite" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 nan 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
@@ -138,7 +179,18 @@ expect segment-no-image 2 "unreadable image" -- "$ara" segment "$tmp/none.png" -
 mkdir -p "$tmp/seg2" && cp -r "$tmp/seg/images" "$tmp/seg/masks" "$tmp/seg2/" && rm "$tmp/seg2/images/s5_00000.png" "$tmp/seg2/masks/s5_00000.png"
 rm "$tmp/seg/masks/s5_00002.png"
 expect eval-seg-missing-mask 2 "image without a mask" -- "$ara" eval-seg --model "$model" --data "$tmp/seg"
-expect defect-map 0 '"true_fraction":0.25' -- env -C / "$ara" --json defect-map --world "$src/worlds/two_slabs.yaml" --out "$tmp/maps" --threads 1
+env -C / "$ara" --json defect-map --world "$src/worlds/two_slabs.yaml" --out "$tmp/maps" --threads 1 >"$tmp/maps.json" 2>/dev/null
+# Against the truth by construction: worlds/two_slabs.yaml corrodes 25 % of floor_slab and 30 % of
+# wall_slab (exact to a 2 mm cell). Every member is seen; the map's IoU is at least 0.9 (the shipped
+# model's held-out IoU is 0.98, docs/inspection.md) and its corroded fraction within 2 points of the world's
+# (the floor's decal hides 0.2 % of its face) and 1 point of the truth on the cells it scored.
+expect_jq defect-map "$abs"' .members | map({(.member): .}) | add | . as $m
+  | [["floor_slab", 0.25], ["wall_slab", 0.3]] | length == ($m | length) and all(.[]; . as [$name, $coverage] | $m[$name] as $x
+  | $x.seen_fraction > 0.95 and $x.iou >= 0.9 and ($x.true_fraction - $coverage | abs) < 1e-3
+  and ($x.estimated_fraction - $coverage | abs) < 0.02 and ($x.estimated_fraction - $x.true_fraction_seen | abs) < 0.01)' "$tmp/maps.json"
+# The renderer's true masks mapped (--oracle): the projection's error alone, IoU at least 0.99.
+env -C / "$ara" --json defect-map --world "$src/worlds/two_slabs.yaml" --oracle --threads 1 >"$tmp/oracle.json" 2>/dev/null
+expect_jq defect-map-oracle "$abs"' .members | length == 2 and all(.[]; .iou >= 0.99 and (.estimated_fraction - .true_fraction_seen | abs) < 0.005)' "$tmp/oracle.json"
 [ -s "$tmp/maps/floor_slab_map.png" ] && [ -s "$tmp/maps/wall_slab_truth.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL defect-map wrote no maps"; }
 expect log-level-before-verb 0 '"images":3' -- "$ara" --log-level warn --json eval-seg --model "$model" --data "$tmp/seg2" --threads 1
 cp "$ara" "$tmp/ara-alone"
