@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
+  jq                     # the tests read the program's JSON
   libeigen3-dev          # geometry
   libyaml-cpp-dev        # config and world files
   libspdlog-dev libfmt-dev
