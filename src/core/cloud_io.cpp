@@ -1,7 +1,13 @@
 #include "ara/core/cloud_io.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 #include <pcl/PCLPointCloud2.h>
@@ -44,6 +50,77 @@ void write_pcd(const std::string& path, const Cloud& cloud, PcdFormat format) {
   if (rc != 0) throw InputError(fmt::format("{}: cannot write PCD file", path));
 }
 
+namespace {
+
+// PCL's readHeader allocates the POINTS x point_step bytes its header promises before anything is
+// checked (a 185-byte file asked for 8.6 GB). So the promise is checked against the file's size
+// first, reading the lines as PCL does (by their first letters). A value takes at least 2
+// characters in ascii and LZF expands at most 88-fold (264 bytes from a 3-byte back reference).
+void check_header_promise(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  double points = 0, width = 0, height = 1, point_bytes = 0, expansion = 4;
+  std::vector<double> sizes, counts;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key.starts_with("DATA")) {
+      std::string type;
+      words >> type;
+      expansion = type == "binary" ? 1 : type == "binary_compressed" ? 88 : 4;
+      break;
+    }
+    const bool counted = key.starts_with("SIZE") || key.starts_with("COUNT") || key.starts_with("WIDTH") ||
+                         key.starts_with("HEIGHT") || key.starts_with("POINTS");
+    if (!counted) continue;
+    std::vector<double> values;
+    for (std::string w; words >> w;) {
+      std::uint32_t v = 0;
+      const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+      if (ec != std::errc() || end != w.data() + w.size() || v > std::numeric_limits<std::int32_t>::max())
+        throw InputError(fmt::format("{}: malformed PCD header: {} value '{}' is not a count", path, key, w));
+      values.push_back(v);
+    }
+    if (values.empty()) continue;
+    if (key.starts_with("SIZE")) sizes = values;
+    if (key.starts_with("COUNT")) counts = values;
+    if (key.starts_with("WIDTH")) width = values[0];
+    if (key.starts_with("HEIGHT")) height = values[0];
+    if (key.starts_with("POINTS")) points = values[0];
+  }
+  for (std::size_t i = 0; i < sizes.size(); ++i) point_bytes += sizes[i] * (i < counts.size() ? counts[i] : 1);
+  const double promised = std::max(points, width * height) * point_bytes;
+  const auto file_size = static_cast<double>(std::filesystem::file_size(path));
+  if (promised > expansion * file_size)
+    throw InputError(fmt::format("{}: the PCD header promises {:.0f} bytes of points, more than its {:.0f} bytes can hold", path,
+                                 promised, file_size));
+}
+
+// PCL's reader trusts the header: a compressed body whose uncompressed size differs from the
+// header's points x point_step is unpacked past the end of its buffer (a heap overflow in
+// PCDReader::readBodyBinary). So the body's sizes are checked against the header first.
+void check_body(const std::string& path, const pcl::PCLPointCloud2& blob, int data_type, unsigned int data_index) {
+  const std::uintmax_t file_size = std::filesystem::file_size(path);
+  const std::uint64_t points = std::uint64_t{blob.width} * blob.height;
+  const std::uint64_t body = data_index <= file_size ? file_size - data_index : 0;
+  if (data_type == 1 && (blob.point_step == 0 || points > body / blob.point_step))
+    throw InputError(fmt::format("{}: truncated PCD file: {} bytes, the header promises {} points of {} bytes after "
+                                 "byte {}",
+                                 path, file_size, points, blob.point_step, data_index));
+  if (data_type != 2) return;
+  std::uint32_t sizes[2] = {0, 0};  // compressed, uncompressed (bytes)
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(data_index);
+  if (!in.read(reinterpret_cast<char*>(sizes), sizeof sizes))
+    throw InputError(fmt::format("{}: truncated PCD file: no compressed data after byte {}", path, data_index));
+  if (sizes[1] != points * blob.point_step)
+    throw InputError(fmt::format("{}: corrupt compressed PCD file: {} bytes uncompressed, the header promises {} points "
+                                 "of {} bytes",
+                                 path, sizes[1], points, blob.point_step));
+}
+
+}  // namespace
+
 Cloud read_pcd(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(fmt::format("{}: no such file", path));
@@ -55,19 +132,28 @@ Cloud read_pcd(const std::string& path) {
   Eigen::Quaternionf orientation;
   int version = 0, data_type = 0;
   unsigned int data_index = 0;
-  if (reader.readHeader(path, blob, origin, orientation, version, data_type, data_index) < 0 || blob.fields.empty())
+  check_header_promise(path);
+  int header = -1;
+  try {
+    header = reader.readHeader(path, blob, origin, orientation, version, data_type, data_index);
+  } catch (const std::exception& e) {  // PCL's header parser indexes its tokens with at()
+    throw InputError(fmt::format("{}: malformed PCD header: {}", path, e.what()));
+  }
+  if (header < 0 || blob.fields.empty())
     throw InputError(fmt::format("{}: not a PCD file (no valid header with FIELDS)", path));
   for (const char* name : {"x", "y", "z"}) {
-    bool found = false;
-    for (const auto& f : blob.fields) found = found || (f.name == name && f.datatype == pcl::PCLPointField::FLOAT32);
-    if (!found) throw InputError(fmt::format("{}: PCD file has no float field '{}'", path, name));
+    const auto f = std::find_if(blob.fields.begin(), blob.fields.end(), [&](const pcl::PCLPointField& f) {
+      return f.name == name && f.datatype == pcl::PCLPointField::FLOAT32;
+    });
+    if (f == blob.fields.end()) throw InputError(fmt::format("{}: PCD file has no float field '{}'", path, name));
+    // Without a valid SIZE line a field can lie beyond the point's bytes: PCL's conversion reads past them.
+    if (f->offset + sizeof(float) > blob.point_step)
+      throw InputError(fmt::format("{}: PCD field '{}' at byte {} lies outside the point's {} bytes", path, name,
+                                   f->offset, blob.point_step));
   }
   const std::size_t expected = static_cast<std::size_t>(blob.width) * blob.height;
   if (expected == 0) return Cloud{};
-  if (data_type == 1 && data_index + expected * blob.point_step > std::filesystem::file_size(path))
-    throw InputError(fmt::format("{}: truncated PCD file: {} bytes, the header promises {} points of {} bytes after "
-                                 "byte {}",
-                                 path, std::filesystem::file_size(path), expected, blob.point_step, data_index));
+  check_body(path, blob, data_type, data_index);
   int rc = -1;
   try {
     rc = reader.read(path, blob);

@@ -19,11 +19,15 @@ Eigen::Isometry3d pose_from_xyz_quat(const Eigen::Vector3d& xyz, const Eigen::Ve
   for (int i = 0; i < 4; ++i)
     if (!std::isfinite(quat_xyzw[i]))
       throw InputError(fmt::format("pose {} is not finite: {}", kFieldNames[3 + i], quat_xyzw[i]));
-  const double norm = quat_xyzw.norm();
-  if (norm < 1e-9)
+  // Scaled by the largest component first: the norm of (1e200, 0, 0, 1) overflows to inf, and
+  // dividing by it gave the zero quaternion, that is the identity rotation.
+  const double largest = quat_xyzw.cwiseAbs().maxCoeff();
+  const Eigen::Vector4d scaled = largest > 0 ? Eigen::Vector4d(quat_xyzw / largest) : quat_xyzw;
+  if (largest * scaled.norm() < 1e-9)
     throw InputError(fmt::format("pose quaternion ({}, {}, {}, {}) has zero norm", quat_xyzw[0], quat_xyzw[1],
                                  quat_xyzw[2], quat_xyzw[3]));
-  const Eigen::Quaterniond q(quat_xyzw[3] / norm, quat_xyzw[0] / norm, quat_xyzw[1] / norm, quat_xyzw[2] / norm);
+  const Eigen::Vector4d unit = scaled.normalized();
+  const Eigen::Quaterniond q(unit[3], unit[0], unit[1], unit[2]);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = q.toRotationMatrix();
   pose.translation() = xyz;

@@ -103,6 +103,43 @@ TEST(CloudIo, BadFilesAreClearErrors) {
   std::filesystem::remove(path);
 }
 
+// Found by fuzz/fuzz_pcd (docs/fuzzing.md): headers on which PCL's reader or conversion read past a buffer.
+TEST(CloudIo, HeadersThatDisagreeWithTheDataAreErrors) {
+  const std::string path = temp_path("fuzz.pcd");
+  auto message = [&](const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+    try {
+      read_pcd(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // COUNT 2 for x: 4 points of 16 bytes, but the compressed body holds 48 bytes (12 per point).
+  const std::string data(48, '\0');
+  const std::string lzf = '\x1f' + data.substr(0, 32) + '\x0f' + data.substr(32);  // two literal runs
+  const std::uint32_t sizes[2] = {static_cast<std::uint32_t>(lzf.size()), 48};
+  const std::string compressed = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 2 1 1\nWIDTH 2\nHEIGHT 2\n"
+                                 "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 4\nDATA binary_compressed\n" +
+                                 std::string(reinterpret_cast<const char*>(sizes), sizeof sizes) + lzf;
+  EXPECT_NE(message(compressed).find("48 bytes uncompressed, the header promises 4 points of 16 bytes"), std::string::npos)
+      << message(compressed);
+  // No SIZE line: field y starts inside x and ends past the point's bytes.
+  const char no_size_bytes[] = "# 0.7\nFIELDS x y z\nSIZECOUNT 2 1 1\nWIDTH  0\nPOINTS 4\n\xcc\x4c\x3e\xcd\xcc\x3e\x00\xb8\x1e\x05\x3f";
+  const std::string no_size(no_size_bytes, sizeof no_size_bytes - 1);
+  EXPECT_NE(message(no_size).find("field 'y' at byte 2 lies outside the point's 4 bytes"), std::string::npos) << message(no_size);
+  // Headers promising more than the file holds: PCL's readHeader allocated it all (8.6 GB) first.
+  const std::string header = "VERSION 0.7\nFIELDS x y z\nTYPE F F F\nCOUNT 1 1 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\n";
+  EXPECT_NE(message(header + "SIZE 4 4 42147483648\nWIDTH 2\nPOINTS 2\nDATA ascii\n").find("SIZE value '42147483648' is not a count"),
+            std::string::npos);
+  EXPECT_NE(message(header + "SIZE 4 4 4\nWIDTH 100000000\nPOINTS 100000000\nDATA binary\n").find("promises 1200000000 bytes"),
+            std::string::npos);
+  // A DATA line without its type: PCL's header parser threw std::out_of_range.
+  EXPECT_NE(message("VERSION 0.7\nFIELDS x y z\nDATAascii\n").find("malformed PCD header"), std::string::npos)
+      << message("VERSION 0.7\nFIELDS x y z\nDATAascii\n");
+  std::filesystem::remove(path);
+}
+
 TEST(CloudIo, MismatchedSizeIsRejectedOnWrite) {
   Cloud c = random_organised(4, 4, 1);
   c.width = 5;

@@ -17,6 +17,14 @@ TEST(Pose, ParsesSevenNumbersAndNormalisesTheQuaternion) {
   EXPECT_NEAR(std::abs(T.linear().determinant() - 1.0), 0.0, 1e-12);
 }
 
+// Found by fuzz/fuzz_pose (docs/fuzzing.md): the quaternion's norm overflowed and the pose came out
+// as the identity rotation.
+TEST(Pose, HugeQuaternionsKeepTheirRotation) {
+  const Eigen::Isometry3d T = parse_pose("1 2 3 1e308 0 2 2");  // a half turn about x
+  EXPECT_TRUE(T.linear().isApprox(Eigen::Vector3d(1, -1, -1).asDiagonal().toDenseMatrix(), 1e-12)) << T.linear();
+  EXPECT_THROW(parse_pose("0 0 0 1e-300 0 0 0"), InputError);  // still a zero norm
+}
+
 TEST(Pose, AcceptsCommasAndExponents) {
   const Eigen::Isometry3d T = parse_pose("1e-3, -2.5,3 ,0,0,0,1");
   EXPECT_NEAR(T.translation().x(), 1e-3, 1e-15);
