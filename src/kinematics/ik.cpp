@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "ara/core/error.hpp"
+#include "ara/core/random.hpp"
 #include "ara/core/validate.hpp"
 
 namespace ara::kinematics {
@@ -53,15 +54,6 @@ class Deadline {
   Clock::time_point end_;
 };
 
-struct Rng {
-  std::uint64_t state;
-  double uniform() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * (1.0 / 9007199254740992.0);
-  }
-};
 }  // namespace
 
 IkSolver::IkSolver(SerialChain chain, IkParams params)
@@ -137,7 +129,7 @@ void IkSolver::check_input(const Eigen::Isometry3d& target, const JointVector& s
 }
 
 JointVector IkSolver::restart(std::uint64_t& rng_state) const {
-  Rng rng{rng_state};
+  core::SplitMix64 rng{rng_state};
   JointVector q;
   for (int i = 0; i < kDof; ++i) q[i] = lower_[i] + rng.uniform() * (upper_[i] - lower_[i]);
   rng_state = rng.state;

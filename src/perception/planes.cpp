@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <opencv2/imgproc.hpp>
 
+#include "ara/core/random.hpp"
 #include "ara/core/validate.hpp"
 
 namespace ara::perception {
@@ -21,17 +22,6 @@ void PlaneParams::validate() const {
 }
 
 namespace {
-
-struct Rng {  // splitmix64: fast, seeded, reproducible
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
-};
 
 void orthonormal_axes(const Eigen::Vector3d& n, Eigen::Vector3d& u, Eigen::Vector3d& v) {
   const Eigen::Vector3d helper = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
@@ -65,7 +55,7 @@ void PlaneDetector::detect(const Points& points, const PlaneParams& params, std:
     if (!p.allFinite()) continue;
     x_.push_back(p.x()), y_.push_back(p.y()), z_.push_back(p.z());
   }
-  Rng rng{params.seed};
+  core::SplitMix64 rng{params.seed};
   const float thr = static_cast<float>(params.distance_threshold);
   for (int plane = 0; plane < params.max_planes; ++plane) {
     const std::size_t n = x_.size();

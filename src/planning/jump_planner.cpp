@@ -14,6 +14,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "ara/core/error.hpp"
+#include "ara/core/random.hpp"
 #include "ara/core/validate.hpp"
 #include "ara/kinematics/ik.hpp"
 
@@ -116,10 +117,7 @@ namespace {
 // sequence, so a plan would depend on every plan made before it in the process; these take the
 // query's seed instead.
 std::uint_fast32_t ompl_seed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + stream;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return static_cast<std::uint_fast32_t>((z ^ (z >> 31)) & 0xFFFFFFFFu);
+  return static_cast<std::uint_fast32_t>(core::mix64(core::mix64(seed) + stream) & 0xFFFFFFFFu);
 }
 class SeededSampler : public ob::RealVectorStateSampler {
  public:

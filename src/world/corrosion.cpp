@@ -4,19 +4,15 @@
 #include <cmath>
 
 #include "ara/core/error.hpp"
+#include "ara/core/random.hpp"
 
 namespace ara::world {
 namespace {
 
-std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
+using core::mix64;
 
 float lattice(std::int64_t ix, std::int64_t iy, std::uint64_t seed) {
-  const std::uint64_t h = mix(seed ^ mix(static_cast<std::uint64_t>(ix) * 0x632BE59BD9B4E019ull ^
+  const std::uint64_t h = mix64(seed ^ mix64(static_cast<std::uint64_t>(ix) * 0x632BE59BD9B4E019ull ^
                                          static_cast<std::uint64_t>(iy) * 0x8CB92BA72F3D8DD7ull));
   return static_cast<float>(h >> 40) * (1.0f / 16777216.0f);
 }

@@ -9,6 +9,7 @@
 
 #include "ara/core/config.hpp"
 #include "ara/core/error.hpp"
+#include "ara/core/random.hpp"
 #include "ara/core/validate.hpp"
 #include "ara/world/corrosion.hpp"
 #include "ara/world/marker.hpp"
@@ -39,14 +40,8 @@ struct MemberScene {
   std::vector<Decal> decals;
 };
 
-std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-double unit(std::uint64_t h) { return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0); }
+using core::mix64;
+using core::unit_interval;
 
 // Inverse normal CDF (Acklam's rational approximation, relative error < 1.2e-9).
 double inverse_normal_cdf(double p) {
@@ -151,7 +146,7 @@ struct RgbdCamera::Impl {
     ms->normal_world = m.pose.linear().col(2);
     ms->thickness = m.thickness;
     ms->raster = core::RegionRaster(m.face, kFaceTexel);
-    ms->texture = FaceTexture(ms->raster, m.corrosion, m.corrosion ? mix(m.corrosion->seed) : mix(index + 0x51A7));
+    ms->texture = FaceTexture(ms->raster, m.corrosion, m.corrosion ? mix64(m.corrosion->seed) : mix64(index + 0x51A7));
     for (const Marker& mk : world.markers) {
       if (mk.member != m.name) continue;
       Decal d;
@@ -318,7 +313,7 @@ void RgbdCamera::render(const Eigen::Isometry3d& T_world_camera, std::uint64_t s
   const Eigen::Matrix3d R = T_world_camera.linear();
   const Eigen::Vector3d origin = T_world_camera.translation();
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  const std::uint64_t frame_seed = mix(seed);
+  const std::uint64_t frame_seed = mix64(seed);
 
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
@@ -400,17 +395,17 @@ void RgbdCamera::render(const Eigen::Isometry3d& T_world_camera, std::uint64_t s
         }
         out.label[idx] = static_cast<std::uint16_t>((geom + 1) | (defect ? kDefectBit : 0));
 
-        const std::uint64_t h1 = mix(frame_seed ^ (idx * 0xD1B54A32D192ED03ull));
-        const std::uint64_t h2 = mix(h1);
-        const std::uint64_t h3 = mix(h2);
+        const std::uint64_t h1 = mix64(frame_seed ^ (idx * 0xD1B54A32D192ED03ull));
+        const std::uint64_t h2 = mix64(h1);
+        const std::uint64_t h3 = mix64(h2);
         const double shade = 0.3 + 0.7 * std::abs(normal.dot(d)) / ray_cam.norm();
-        const double grain = (unit(h3) - 0.5) * 6.0;  // +-3 levels of sensor noise
+        const double grain = (unit_interval(h3) - 0.5) * 6.0;  // +-3 levels of sensor noise
         px[0] = to_byte(albedo.x() * shade + grain);
         px[1] = to_byte(albedo.y() * shade + grain);
         px[2] = to_byte(albedo.z() * shade + grain);
 
         const bool in_range = depth >= im.model.min_range && depth <= im.model.max_range;
-        const bool dropped = im.model.dropout > 0 && unit(h2) < im.model.dropout;
+        const bool dropped = im.model.dropout > 0 && unit_interval(h2) < im.model.dropout;
         if (!in_range || dropped) {
           point.setConstant(nan);
           continue;
