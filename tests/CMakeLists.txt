@@ -15,3 +15,8 @@ ara_test(localization SOURCES localization/test_localization.cpp DEPS ara::bench
 ara_test(control SOURCES control/test_pid.cpp control/test_mobile.cpp control/test_magnet.cpp)
 ara_test(planning SOURCES planning/test_jump_sequence.cpp planning/test_collision.cpp planning/test_jump_planner.cpp planning/test_landing.cpp planning/test_jump_executor.cpp DEPS ara::world ara::bench)
 ara_test(inspection SOURCES inspection/test_inspection.cpp)
+# The searches give the same answers beside two busy processes as on a quiet machine (alone: it
+# makes its own load).
+add_test(NAME determinism_under_load
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_determinism.sh $<TARGET_FILE:ara> $<TARGET_FILE:test_planning> ${PROJECT_SOURCE_DIR})
+set_tests_properties(determinism_under_load PROPERTIES RUN_SERIAL TRUE)

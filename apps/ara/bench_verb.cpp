@@ -69,7 +69,7 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
 
   auto jopts = std::make_shared<bench::JumpBenchOptions>();
   auto jurdf = std::make_shared<DataFile>(kRobotModel);
-  CLI::App* jump = bench->add_subcommand("jump", "jump planning: ours vs plain OMPL RRT-Connect on the same feasible queries");
+  CLI::App* jump = bench->add_subcommand("jump", "jump planning: ours vs plain OMPL RRT-Connect, without and with simplifyMax, on the same queries");
   jump->add_option("--count", jopts->count, "queries")->capture_default_str()->check(CLI::Range(1, 100000));
   jump->add_option("--seed", jopts->seed, "query seed")->capture_default_str();
   add_data_option(*jump, "--urdf", *jurdf, "robot model");
@@ -78,8 +78,8 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       jopts->urdf = jurdf->path();
       const nlohmann::json r = bench::bench_jump(*jopts);
       std::string human = fmt::format("jump, {} queries:\n", r["queries"].get<int>());
-      for (const char* m : {"ours", "baseline"})
-        human += fmt::format("  {:9} solved {:.3f}, valid {:.3f}, median {:.1f} ms, p95 {:.1f} ms, length {:.2f} rad\n", m,
+      for (const char* m : {"ours", "plain", "plain_simplify_max"})
+        human += fmt::format("  {:18} solved {:.3f}, valid {:.3f}, median {:.1f} ms, p95 {:.1f} ms, length {:.2f} rad\n", m,
                              r[m]["success_rate"].get<double>(), r[m]["valid_rate"].get<double>(), r[m]["median_ms"].get<double>(),
                              r[m]["p95_ms"].get<double>(), r[m]["path_length_rad"].get<double>());
       out.emit(r, human);
@@ -91,15 +91,16 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   CLI::App* ik = bench->add_subcommand("ik", "TRAC-IK protocol: ours vs KDL NR_JL on FK poses of random joint vectors");
   ik->add_option("--count", iopts->count, "queries")->capture_default_str()->check(CLI::Range(1, 10000000));
   ik->add_option("--seed", iopts->seed, "joint-vector seed")->capture_default_str();
-  ik->add_option("--time-limit-ms", iopts->time_limit_ms, "per query")->capture_default_str()->check(CLI::Range(0.01, 1000.0));
+  ik->add_option("--attempts", iopts->attempts, "ours: IK attempts per query")->capture_default_str()->check(CLI::Range(1, 100000000));
+  ik->add_option("--time-limit-ms", iopts->time_limit_ms, "KDL with restarts: time per query")->capture_default_str()->check(CLI::Range(0.01, 1000.0));
   ik->add_option("--standing", iopts->standing, "a: chain from foot A, b: the reversed chain")->capture_default_str();
   add_data_option(*ik, "--urdf", *iurdf, "robot model");
   ik->callback([iopts, iurdf, &out, &run] {
     run = [iopts, iurdf, &out] {
       iopts->urdf = iurdf->path();
       const nlohmann::json r = bench::bench_ik(*iopts);
-      std::string human = fmt::format("ik, {} queries, standing foot {}, {} ms limit, tolerance {}:\n", iopts->count, iopts->standing,
-                                      iopts->time_limit_ms, iopts->tolerance);
+      std::string human = fmt::format("ik, {} queries, standing foot {}, ours {} attempts, KDL restarts {} ms, tolerance {}:\n",
+                                      iopts->count, iopts->standing, iopts->attempts, iopts->time_limit_ms, iopts->tolerance);
       for (const char* m : {"ours", "kdl", "kdl_restarts"})
         human += fmt::format("  {:13} success {:.4f}  median {:.1f} us  mean {:.1f} us\n", m, r[m]["success_rate"].get<double>(),
                              r[m]["median_us"].get<double>(), r[m]["mean_us"].get<double>());

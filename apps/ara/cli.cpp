@@ -19,6 +19,11 @@ void Output::emit(const nlohmann::json& result, const std::string& human) const 
     std::cerr << human << std::endl;
 }
 
+std::vector<double> pose_json(const Eigen::Isometry3d& pose) {
+  const Eigen::Matrix<double, 7, 1> v = core::to_7(pose);
+  return {v.data(), v.data() + 7};
+}
+
 std::string DataFile::path() const { return given.empty() ? core::data_path(name) : given; }
 
 CLI::Option* add_data_option(CLI::App& app, const std::string& name, DataFile& file, const std::string& help) {

@@ -37,6 +37,9 @@ const std::vector<std::string>& inspection_verbs();
 /// The programs' main: global flags, the verbs `add_verbs` registers, parsing and exit codes.
 int run_program(int argc, char** argv, const std::function<void(CLI::App&, Output&, std::function<void()>&)>& add_verbs);
 
+/// A pose as the 7 numbers `x y z qx qy qz qw` the options take, for JSON.
+std::vector<double> pose_json(const Eigen::Isometry3d& pose);
+
 /// The shipped data files that options default to, relative to the data directory (core::data_path).
 inline constexpr const char* kRobotModel = "models/ara.urdf";
 inline constexpr const char* kRobotFacts = "config/robot.yaml";

@@ -17,7 +17,8 @@ struct IkArgs {
   std::vector<double> seed;
   bool all = false;
   DataFile urdf{kRobotModel};
-  double time_limit_ms = 5.0;
+  int attempts = kinematics::IkParams{}.max_attempts;
+  double timeout_ms = kinematics::IkParams{}.timeout_ms;
 };
 
 nlohmann::json solution_json(const kinematics::SerialChain& chain, const kinematics::JointVector& q,
@@ -37,7 +38,10 @@ void add_ik_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   cmd->add_option("--seed", a->seed, "seed joint vector j1..j6 (rad); default mid-range")->expected(6)->type_name("Q1 .. Q6");
   cmd->add_flag("--all", a->all, "all distinct solutions, nearest to the seed first");
   add_data_option(*cmd, "--urdf", a->urdf, "robot model");
-  cmd->add_option("--time-limit-ms", a->time_limit_ms, "per solve (x8 with --all)")->capture_default_str();
+  cmd->add_option("--attempts", a->attempts, "IK attempts per solve (x8 with --all): the search's bound")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
+  cmd->add_option("--timeout-ms", a->timeout_ms, "safety net per solve: status timeout past it")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->callback([a, &out, &run] {
     run = [a, &out] {
       if (a->standing != "a" && a->standing != "b") throw core::InputError("ik: --standing must be a or b, got '" + a->standing + "'");
@@ -51,14 +55,23 @@ void add_ik_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       kinematics::JointVector seed = chain.mid_range();
       if (!a->seed.empty()) seed = Eigen::Map<const kinematics::JointVector>(a->seed.data());
       kinematics::IkParams params;
-      params.time_limit_ms = a->time_limit_ms;
+      params.max_attempts = a->attempts;
+      params.timeout_ms = a->timeout_ms;
       const kinematics::IkSolver solver(chain, params);
       nlohmann::json solutions = nlohmann::json::array();
       std::string human;
-      const kinematics::IkResult r = solver.solve(target, seed);
+      kinematics::IkResult r = solver.solve(target, seed);
       if (r.status == kinematics::IkStatus::ok) {
         std::vector<kinematics::JointVector> qs = {r.q};
-        if (a->all) qs = solver.solve_all(target, seed, 8 * a->time_limit_ms);
+        if (a->all) {
+          const kinematics::IkSolutions all = solver.solve_all(target, seed, 8 * a->attempts);
+          qs = all.solutions;
+          if (all.status == kinematics::IkStatus::timeout) {
+            r.status = all.status;
+            r.reason = fmt::format("timeout: the {:.0f} ms safety net stopped the search for all solutions after {} attempts", a->timeout_ms,
+                                   all.attempts);
+          }
+        }
         for (const auto& q : qs) {
           solutions.push_back(solution_json(chain, q, target));
           human += fmt::format("  q = [{:.6f}]\n", fmt::join(std::vector<double>(q.data(), q.data() + 6), ", "));
@@ -69,11 +82,10 @@ void add_ik_verb(CLI::App& app, Output& out, std::function<void()>& run) {
                                {"solutions", solutions},
                                {"attempts", r.attempts}};
       if (r.status != kinematics::IkStatus::ok) {
-        const auto v = core::to_7(r.reached);
         result["closest"] = solution_json(chain, r.q, target);
-        result["closest"]["pose"] = std::vector<double>(v.data(), v.data() + 7);
+        result["closest"]["pose"] = pose_json(r.reached);
         result["reason"] = r.reason;
-        human = "  unreachable: " + r.reason + "\n";
+        human = fmt::format("  {}: {}\n", kinematics::to_string(r.status), r.reason);
       }
       out.emit(result, fmt::format("ik ({} standing): {} solution(s)\n{}", a->standing, solutions.size(), human));
     };
@@ -95,8 +107,7 @@ void add_fk_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       if (!v.allFinite()) throw core::InputError("fk: the joint vector is not finite");
       const kinematics::RobotModel model = kinematics::load_robot_model(urdf->path());
       const kinematics::SerialChain& chain = *standing == "a" ? model.a_to_b : model.b_to_a;
-      const auto p = core::to_7(chain.forward(v));
-      out.emit({{"pose", std::vector<double>(p.data(), p.data() + 7)}, {"within_limits", chain.within_limits(v)}},
+      out.emit({{"pose", pose_json(chain.forward(v))}, {"within_limits", chain.within_limits(v)}},
                fmt::format("{}{}", core::format_pose(chain.forward(v)), chain.within_limits(v) ? "" : " (outside the joint limits)"));
     };
   });

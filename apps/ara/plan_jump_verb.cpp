@@ -107,8 +107,7 @@ void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) 
           {"landed", ex.landed},
           {"landing_surface", ex.landed >= 0 ? candidates[ex.landed].surface : ""},
           {"landing", landing},
-          {"follower_target", ex.landed >= 0 ? std::vector<double>(core::to_7(ex.follower_target).data(), core::to_7(ex.follower_target).data() + 7)
-                                             : std::vector<double>{}},
+          {"follower_target", ex.landed >= 0 ? pose_json(ex.follower_target) : std::vector<double>{}},
           {"segments", segments},
           {"stats", {{"planning_ms", plan.planning_ms}, {"landing_choice_ms", ex.landing.total_ms}, {"goal_candidates", plan.goal_candidates},
                      {"waypoints", plan.waypoints.size()}, {"length_rad", plan.length_rad}, {"dense_valid", plan.dense_valid},

@@ -23,8 +23,6 @@ struct RenderArgs {
   std::uint64_t seed = 1;
 };
 
-std::vector<double> to_vector(const Eigen::Matrix<double, 7, 1>& v) { return {v.data(), v.data() + 7}; }
-
 core::PcdFormat parse_format(const std::string& f) {
   if (f == "ascii") return core::PcdFormat::ascii;
   if (f == "binary") return core::PcdFormat::binary;
@@ -75,7 +73,7 @@ void add_render_verb(CLI::App& app, Output& out, std::function<void()>& run) {
                                      {"valid_points", valid},
                                      {"corroded_pixels", corroded},
                                      {"members_seen", members},
-                                     {"camera_pose", to_vector(core::to_7(T_world_camera))},
+                                     {"camera_pose", pose_json(T_world_camera)},
                                      {"seed", args->seed},
                                      {"render_ms", ms}};
       out.emit(result, fmt::format("rendered {}x{} frame: {} valid points, {} members seen, {:.1f} ms -> {}",

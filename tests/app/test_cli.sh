@@ -138,6 +138,19 @@ expect_jq plan-jump-unreachable '.status == "failed" and .landed == -1 and (.lan
   and (.landing[0].reason | startswith("unreachable: no IK solution for the landing pose"))' "$tmp/unreachable.json"
 # Several targets: the unreachable first one is rejected with its reason, the second is landed on; the phases come from the executor.
 expect plan-jump-two 0 '"landed":1' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+# Every number plan-jump prints is finite (NaN prints as null) and of its size: the follower's target
+# 7 numbers with a unit quaternion, every trajectory sample 6 joint angles within a turn.
+numbers_ok='(.follower_target | length == 7 and all(type == "number" and fabs <= 10))
+  and (.follower_target[3:7] | map(. * .) | add | . > 0.999999 and . < 1.000001)
+  and ([.trajectory[], .follower_trajectory[]] | length > 10 and all(.q | length == 6 and all(type == "number" and fabs <= 3.2)))
+  and ([.trajectory[], .follower_trajectory[]] | all(.t | type == "number" and . >= 0 and . < 1000))
+  and ([.. | nulls] | length == 0) and ([.. | numbers | select(fabs > 1e6)] | length == 0)'
+if "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 \
+  --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 2>/dev/null | jq -e "$numbers_ok" >/dev/null; then
+  passed=$((passed + 1))
+else
+  failed=$((failed + 1)); echo "FAIL plan-jump-numbers: a number is not finite or an array has the wrong size"
+fi
 expect plan-jump-reason 0 '"status":"rejected"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-follower 0 '"name":"follower"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-done 0 '"to_mobile","done"\]' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
@@ -158,7 +171,7 @@ expect plan-jump-target-nan 2 "not finite" -- "$ara" plan-jump --world "$src/wor
 expect plan-jump-viz 0 "jumped" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf" --viz "$tmp/jump.png"
 [ -s "$tmp/jump.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL plan-jump --viz wrote no image"; }
 expect plan-jump-viz-bad 2 "cannot write image" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf" --viz "$tmp/no/such/dir/jump.png"
-expect bench-jump 0 '"baseline"' -- "$ara" --json bench jump --count 4 --urdf "$src/models/ara.urdf"
+expect bench-jump 0 '"plain_simplify_max":{' -- "$ara" --json bench jump --count 4 --urdf "$src/models/ara.urdf"
 
 # Inspection: synthetic data, training (and resuming), scoring, inference, defect maps, bad input.
 model="$src/models/segnet.pt"
