@@ -18,8 +18,11 @@ struct PerceptionBenchOptions {
 };
 
 /// Runs PCL's PassThrough + VoxelGrid + SACSegmentation (RANSAC planes, extracted one after the
-/// other as ours does) and our filter + planes, then our whole decision, on the same 640 x 480
-/// frames in this process. Returns {"ours_ms", "pcl_ms", "ratio", "ours_total_ms", ...}.
+/// other as ours does; its filters built once, its clouds reused) and our filter + planes, then our
+/// whole decision, on the same pixels of the same 640 x 480 frames in this process, one thread (set
+/// in OpenCV and OpenMP and read back from them): every pixel (pixel_stride 1, the headline) and
+/// every second pixel of every second row (2). Returns {"rows": [{"pixel_stride", "ours_ms",
+/// "pcl_ms", "ratio", "ours_total_ms", ...}, ...], "threads": {"opencv", "openmp"}, ...}.
 nlohmann::json bench_perception(const PerceptionBenchOptions& options);
 
 }  // namespace ara::bench

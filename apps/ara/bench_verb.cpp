@@ -42,11 +42,15 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       popts->robot_yaml = probot->path();
       if (!config->empty()) popts->params = perception::SwitchingParams::load(*config);
       const nlohmann::json r = bench::bench_perception(*popts);
-      out.emit(r, fmt::format("perception: PCL PassThrough+VoxelGrid+SACSegmentation {:.2f} ms, ours {:.2f} ms (ratio {:.1f}x); "
-                              "our whole decision {:.2f} ms (medians, {} frames x {} runs, 1 thread, {})",
-                              r["pcl_ms"].get<double>(), r["ours_ms"].get<double>(), r["ratio"].get<double>(),
-                              r["ours_total_ms"].get<double>(), r["frames"].get<int>(), r["runs_per_frame"].get<int>(),
-                              r["cpu"].get<std::string>()));
+      std::string human = fmt::format("perception, {} frames x {} runs, one thread (OpenCV {}, OpenMP {}), {}; medians:\n", r["frames"].get<int>(),
+                                      r["runs_per_frame"].get<int>(), r["threads"]["opencv"].get<int>(), r["threads"]["openmp"].get<int>(),
+                                      r["cpu"].get<std::string>());
+      for (const auto& row : r["rows"])
+        human += fmt::format("  pixel stride {} ({} pixels): PCL PassThrough+VoxelGrid+SACSegmentation {:.2f} ms, ours {:.2f} ms (ratio {:.1f}x); "
+                             "our whole decision {:.2f} ms\n",
+                             row["pixel_stride"].get<int>(), row["pixels_per_frame"].get<int>(), row["pcl_ms"].get<double>(),
+                             row["ours_ms"].get<double>(), row["ratio"].get<double>(), row["ours_total_ms"].get<double>());
+      out.emit(r, human);
     };
   });
 

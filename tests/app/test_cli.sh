@@ -75,7 +75,7 @@ printf '# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 
 expect perceive-empty 0 '"mode":"none"' -- "$ara" --json perceive "$tmp/empty.pcd" --extrinsics $ex
 expect perceive-config-bad 2 "missing required key .perception." -- "$ara" perceive "$tmp/step.pcd" --extrinsics $ex --config "$src/config/camera.yaml"
 expect eval 0 '"decision_accuracy"' -- env -C / "$ara" --json eval perception  # the default --robot, found from the program
-expect bench-perception 0 '"ratio"' -- "$ara" --json bench perception --frames 2 --repeats 1 --robot "$src/config/robot.yaml"
+expect bench-perception 0 '"pixel_stride":2' -- "$ara" --json bench perception --frames 2 --repeats 1 --robot "$src/config/robot.yaml"
 
 # ara fk / ik: a pose from FK is solved back; bad targets are refused.
 pose="-0.15470731589246356 -0.12249845916984514 0.6705426906980586 -0.7778572772561528 -0.2899242910410039 -0.5505785183760715 0.08800714054453694"
