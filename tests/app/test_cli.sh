@@ -153,6 +153,11 @@ else
 fi
 expect plan-jump-reason 0 '"status":"rejected"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-follower 0 '"name":"follower"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+# The follower ends in the mobile configuration, foot B's frame this time: T_footB_footA = mobile^-1 =
+# (Translation(-0.30, 0, 0) Rz(pi))^-1 = Rz(-pi) Translation(0.30, 0, 0): at (-0.30, 0, 0), quaternion (0, 0, -1, 0) up to sign.
+"$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf" >"$tmp/jump.json" 2>/dev/null
+expect_jq plan-jump-follower-target "$abs"' .follower_target as $p | ($p | length) == 7
+  and ([$p[0] + 0.3, $p[1], $p[2], $p[3], $p[4], ($p[5] | abs) - 1, $p[6]] | map(abs) | max) < 1e-9' "$tmp/jump.json"
 expect plan-jump-done 0 '"to_mobile","done"\]' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-none 0 '"final_phase":"holding"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 # No room for the follower: the mobile configuration puts foot A 0.30 m behind foot B along foot B's
