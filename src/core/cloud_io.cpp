@@ -52,27 +52,33 @@ void write_pcd(const std::string& path, const Cloud& cloud, PcdFormat format) {
 
 namespace {
 
-// PCL's readHeader allocates the POINTS x point_step bytes its header promises before anything is
+// PCL's readHeader allocates POINTS x point_step bytes at each POINTS line, before anything is
 // checked (a 185-byte file asked for 8.6 GB). So the promise is checked against the file's size
-// first, reading the lines as PCL does (by their first letters). A value takes at least 2
-// characters in ascii and LZF expands at most 88-fold (264 bytes from a 3-byte back reference).
+// first, reading the header as PCL does: lines by their first letters, up to the first line that is
+// none of its keywords. A value takes at least 2 characters in ascii, and LZF expands at most 88-fold
+// (264 bytes from a 3-byte back reference).
 void check_header_promise(const std::string& path) {
+  static const std::vector<std::string> other_keys = {"VERSION", "FIELDS", "COLUMNS", "TYPE", "WIDTH", "HEIGHT", "VIEWPOINT", "DATA"};
+  static const std::vector<std::string> count_keys = {"SIZE", "COUNT", "POINTS"};  // the allocation's factors
   std::ifstream in(path, std::ios::binary);
-  double points = 0, width = 0, height = 1, point_bytes = 0, expansion = 4;
   std::vector<double> sizes, counts;
+  std::size_t fields = 0;
+  double promised = 0, expansion = 4;
   for (std::string line; std::getline(in, line);) {
     std::istringstream words(line);
     std::string key;
     words >> key;
-    if (key.starts_with("DATA")) {
-      std::string type;
-      words >> type;
-      expansion = type == "binary" ? 1 : type == "binary_compressed" ? 88 : 4;
-      break;
+    if (key.empty() || key.starts_with("#")) continue;
+    auto is = [&](const std::string& k) { return key.starts_with(k); };
+    const auto counted = std::find_if(count_keys.begin(), count_keys.end(), is);
+    if (counted == count_keys.end()) {
+      if (std::none_of(other_keys.begin(), other_keys.end(), is)) break;
+      std::string word;
+      if (is("FIELDS") || is("COLUMNS"))
+        for (fields = 0; words >> word;) ++fields;
+      if (is("DATA") && words >> word && word.starts_with("binary")) expansion = word.starts_with("binary_compressed") ? 88 : 1;
+      continue;
     }
-    const bool counted = key.starts_with("SIZE") || key.starts_with("COUNT") || key.starts_with("WIDTH") ||
-                         key.starts_with("HEIGHT") || key.starts_with("POINTS");
-    if (!counted) continue;
     std::vector<double> values;
     for (std::string w; words >> w;) {
       std::uint32_t v = 0;
@@ -81,15 +87,15 @@ void check_header_promise(const std::string& path) {
         throw InputError(fmt::format("{}: malformed PCD header: {} value '{}' is not a count", path, key, w));
       values.push_back(v);
     }
-    if (values.empty()) continue;
-    if (key.starts_with("SIZE")) sizes = values;
-    if (key.starts_with("COUNT")) counts = values;
-    if (key.starts_with("WIDTH")) width = values[0];
-    if (key.starts_with("HEIGHT")) height = values[0];
-    if (key.starts_with("POINTS")) points = values[0];
+    if (*counted == "SIZE") sizes = values;
+    if (*counted == "COUNT") counts = values;
+    if (*counted == "POINTS" && !values.empty()) {
+      double point_bytes = 0;  // a field without a SIZE counts as the largest, 8 bytes
+      for (std::size_t i = 0; i < std::max(fields, sizes.size()); ++i)
+        point_bytes += (i < sizes.size() ? sizes[i] : 8) * (i < counts.size() ? counts[i] : 1);
+      promised = std::max(promised, values[0] * point_bytes);
+    }
   }
-  for (std::size_t i = 0; i < sizes.size(); ++i) point_bytes += sizes[i] * (i < counts.size() ? counts[i] : 1);
-  const double promised = std::max(points, width * height) * point_bytes;
   const auto file_size = static_cast<double>(std::filesystem::file_size(path));
   if (promised > expansion * file_size)
     throw InputError(fmt::format("{}: the PCD header promises {:.0f} bytes of points, more than its {:.0f} bytes can hold", path,

@@ -134,6 +134,8 @@ TEST(CloudIo, HeadersThatDisagreeWithTheDataAreErrors) {
             std::string::npos);
   EXPECT_NE(message(header + "SIZE 4 4 4\nWIDTH 100000000\nPOINTS 100000000\nDATA binary\n").find("promises 1200000000 bytes"),
             std::string::npos);
+  EXPECT_NE(message(header + "SIZE 4 4 4\nWIDTH 2\nPOINTS 2\nDATA binary\nPOINTS 100000000\n").find("promises 1200000000 bytes"),
+            std::string::npos);  // PCL reads on after DATA
   // A DATA line without its type: PCL's header parser threw std::out_of_range.
   EXPECT_NE(message("VERSION 0.7\nFIELDS x y z\nDATAascii\n").find("malformed PCD header"), std::string::npos)
       << message("VERSION 0.7\nFIELDS x y z\nDATAascii\n");
