@@ -120,16 +120,18 @@ SwitchingParams SwitchingParams::from_yaml(const core::YamlMap& map) {
   return p;
 }
 
-SwitchingParams SwitchingParams::load(const std::string& path) {
-  const core::YamlMap root = core::YamlMap::load_file(path);
+SwitchingParams SwitchingParams::parse(const std::string& yaml, const std::string& source) {
+  const core::YamlMap root = core::YamlMap::parse(yaml, source);
   const core::YamlMap perception = root.map("perception");
   root.finish();
   try {
     return from_yaml(perception);
   } catch (const core::ParameterError& e) {
-    throw core::InputError(fmt::format("{}: perception.{}", path, e.what()));
+    throw core::InputError(fmt::format("{}: perception.{}", source, e.what()));
   }
 }
+
+SwitchingParams SwitchingParams::load(const std::string& path) { return parse(core::read_text_file(path), path); }
 
 SwitchingPerception::SwitchingPerception(SwitchingParams params) : params_(std::move(params)) { params_.validate(); }
 

@@ -110,16 +110,18 @@ CameraModel CameraModel::from_yaml(const core::YamlMap& map) {
   return m;
 }
 
-CameraModel CameraModel::load(const std::string& path) {
-  const core::YamlMap root = core::YamlMap::load_file(path);
+CameraModel CameraModel::parse(const std::string& yaml, const std::string& source) {
+  const core::YamlMap root = core::YamlMap::parse(yaml, source);
   const core::YamlMap camera = root.map("camera");
   root.finish();
   try {
     return from_yaml(camera);
   } catch (const core::ParameterError& e) {
-    throw core::InputError(fmt::format("{}: camera.{}", path, e.what()));
+    throw core::InputError(fmt::format("{}: camera.{}", source, e.what()));
   }
 }
+
+CameraModel CameraModel::load(const std::string& path) { return parse(core::read_text_file(path), path); }
 
 core::Mono16Image RgbdFrame::labels() const {
   core::Mono16Image img(rgb.width, rgb.height);

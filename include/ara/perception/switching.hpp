@@ -39,6 +39,8 @@ struct SwitchingParams {
   void validate() const;
   /// Reads config/perception.yaml's keys (all optional, defaults above); validates.
   static SwitchingParams from_yaml(const core::YamlMap& map);
+  /// The `perception:` mapping of a perception config file's text; `source` names it in errors.
+  static SwitchingParams parse(const std::string& yaml, const std::string& source);
   static SwitchingParams load(const std::string& path);
 };
 

@@ -38,6 +38,8 @@ struct CameraModel {
   void validate() const;
   /// Reads the keys of config/camera.yaml (all optional, defaults above); validates.
   static CameraModel from_yaml(const core::YamlMap& map);
+  /// The `camera:` mapping of a camera config file's text; `source` names it in errors.
+  static CameraModel parse(const std::string& yaml, const std::string& source);
   static CameraModel load(const std::string& path);
 };
 
