@@ -61,6 +61,14 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& source, 
   }
   console_bridge::restorePreviousOutputHandler();
   if (!model) throw InputError(fmt::format("{}: invalid URDF: {}", source, capture.messages.empty() ? "parse failed" : capture.messages));
+  // urdfdom holds a link's children by shared_ptr: a loop in the file (rejected below, or off the
+  // chain) kept its links alive after the model was dropped. Cut them on every way out.
+  struct CutLoops {
+    urdf::ModelInterface& model;
+    ~CutLoops() {
+      for (auto& [name, link] : model.links_) link->child_links.clear();
+    }
+  } cut_loops{*model};
 
   urdf::LinkConstSharedPtr link = model->getLink(tip);
   if (!link) throw InputError(fmt::format("{}: no link named '{}' (the chain's tip)", source, tip));
