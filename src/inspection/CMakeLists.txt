@@ -1,6 +1,6 @@
 # libtorch (Debian's libtorch-dev, CPU) stays private: the public headers are torch-free.
 ara_module(inspection
-  SOURCES segnet.cpp dataset.cpp metrics.cpp train.cpp defect_map.cpp
+  SOURCES segnet.cpp model_header.cpp dataset.cpp metrics.cpp train.cpp defect_map.cpp
   PUBLIC_DEPS ara::core
   PRIVATE_DEPS fmt::fmt ${TORCH_LIBRARIES} opencv_core opencv_imgcodecs)
 target_include_directories(ara_inspection SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${TORCH_INCLUDE_DIRS})

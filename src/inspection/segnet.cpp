@@ -3,21 +3,15 @@
 #include <algorithm>
 #include <filesystem>
 #include <thread>
+#include <utility>
 
 #include <fmt/format.h>
 
 #include "ara/core/error.hpp"
-#include "ara/core/validate.hpp"
 #include "segnet_impl.hpp"
 
 namespace ara::inspection {
 namespace F = torch::nn::functional;
-
-void SegNetConfig::validate() const {
-  for (std::size_t i = 0; i < widths.size(); ++i) core::require_in_range(fmt::format("segnet.widths[{}]", i), widths[i], 1, 512);
-  core::require_in_range("segnet.kernel", kernel, 1, 11);
-  if (kernel % 2 == 0) throw core::ParameterError(fmt::format("segnet.kernel = {}: must be odd", kernel));
-}
 
 SegNetModule::SegNetModule(const SegNetConfig& c) : skips_(c.skips) {
   c.validate();
@@ -79,15 +73,28 @@ Segmenter::Segmenter(Segmenter&&) noexcept = default;
 Segmenter& Segmenter::operator=(Segmenter&&) noexcept = default;
 
 namespace {
-constexpr std::int64_t kFormat = 1;  // version of the model file's header
+// The header's fields in the archive, by name.
+using HeaderField = std::optional<std::vector<std::int64_t>> ModelHeader::*;
+constexpr std::pair<const char*, HeaderField> kHeaderFields[] = {{"ara_segnet_format", &ModelHeader::format},
+                                                                 {"ara_segnet_widths", &ModelHeader::widths},
+                                                                 {"ara_segnet_kernel", &ModelHeader::kernel},
+                                                                 {"ara_segnet_skips", &ModelHeader::skips}};
+
+ModelHeader read_header(torch::serialize::InputArchive& archive) {
+  ModelHeader header;
+  for (const auto& [name, field] : kHeaderFields) {
+    torch::Tensor t;
+    if (!archive.try_read(name, t)) continue;
+    const torch::Tensor values = t.flatten().to(torch::kInt64).contiguous();
+    header.*field = std::vector<std::int64_t>(values.data_ptr<std::int64_t>(), values.data_ptr<std::int64_t>() + values.numel());
+  }
+  return header;
 }
+}  // namespace
 
 void write_model(torch::serialize::OutputArchive& archive, const Segmenter& model) {
-  archive.write("ara_segnet_format", torch::tensor({kFormat}));
-  const auto& w = model.config().widths;
-  archive.write("ara_segnet_widths", torch::tensor(std::vector<std::int64_t>(w.begin(), w.end())));
-  archive.write("ara_segnet_kernel", torch::tensor({static_cast<std::int64_t>(model.config().kernel)}));
-  archive.write("ara_segnet_skips", torch::tensor({static_cast<std::int64_t>(model.config().skips)}));
+  const ModelHeader header = header_of(model.config());
+  for (const auto& [name, field] : kHeaderFields) archive.write(name, torch::tensor(*(header.*field)));
   model.impl().net->save(archive);
 }
 
@@ -118,22 +125,8 @@ Segmenter Segmenter::load(const std::string& path) {
 }
 
 Segmenter model_from(torch::serialize::InputArchive& archive, const std::string& path) {
-  torch::Tensor format, widths, kernel, skips;
-  if (!archive.try_read("ara_segnet_format", format) || !archive.try_read("ara_segnet_widths", widths) ||
-      !archive.try_read("ara_segnet_kernel", kernel) || !archive.try_read("ara_segnet_skips", skips))
-    throw core::InputError(fmt::format("{}: not an ara segmentation model (no ara_segnet header)", path));
-  if (format.numel() != 1 || format.item<std::int64_t>() != kFormat)
-    throw core::InputError(fmt::format("{}: model format {} is not the supported {}", path, format.numel() == 1 ? format.item<std::int64_t>() : -1, kFormat));
   auto impl = std::make_unique<Segmenter::Impl>();
-  if (widths.numel() != 5 || kernel.numel() != 1 || skips.numel() != 1) throw core::InputError(fmt::format("{}: malformed ara_segnet header", path));
-  for (int i = 0; i < 5; ++i) impl->config.widths[i] = static_cast<int>(widths[i].item<std::int64_t>());
-  impl->config.kernel = static_cast<int>(kernel.item<std::int64_t>());
-  impl->config.skips = skips.item<std::int64_t>() != 0;
-  try {
-    impl->config.validate();
-  } catch (const core::ParameterError& e) {
-    throw core::InputError(fmt::format("{}: the model's header describes no valid network: {}", path, e.what()));
-  }
+  impl->config = config_from_header(read_header(archive), path);
   impl->net = std::make_shared<SegNetModule>(impl->config);
   try {
     impl->net->load(archive);

@@ -109,6 +109,29 @@ TEST(SegNet, BadConfigurationsAreNamed) {
   }
 }
 
+// Found by fuzz/fuzz_model_header (docs/fuzzing.md): header values that were truncated or reinterpreted.
+TEST(ModelHeader, RoundTripsAndRejectsWhatTheNetworkCannotHold) {
+  const inspection::SegNetConfig c = small_net();
+  EXPECT_EQ(inspection::config_from_header(inspection::header_of(c), "m.pt"), c);
+  auto message = [](const inspection::ModelHeader& h) {
+    try {
+      inspection::config_from_header(h, "m.pt");
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  inspection::ModelHeader wide = inspection::header_of(c);
+  (*wide.widths)[4] = 0x4400000080;  // was read as 128
+  EXPECT_NE(message(wide).find("segnet.widths[4] = 292057776256 is out of range"), std::string::npos) << message(wide);
+  inspection::ModelHeader skips = inspection::header_of(c);
+  skips.skips = std::vector<std::int64_t>{2};  // was read as true
+  EXPECT_NE(message(skips).find("segnet.skips = 2 is not 0 or 1"), std::string::npos) << message(skips);
+  inspection::ModelHeader none = inspection::header_of(c);
+  none.kernel.reset();
+  EXPECT_NE(message(none).find("no ara_segnet header"), std::string::npos) << message(none);
+}
+
 TEST(SegNet, SaveLoadRoundTripAndMismatchedFilesAreClearErrors) {
   const fs::path dir = temp_dir("model");
   const inspection::Segmenter a(small_net(), 3);

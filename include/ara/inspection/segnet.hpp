@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,18 @@ struct SegNetConfig {
   void validate() const;
   bool operator==(const SegNetConfig&) const = default;
 };
+
+/// The header of a model file: each field's integers as stored, nullopt where the file has none.
+struct ModelHeader {
+  std::optional<std::vector<std::int64_t>> format, widths, kernel, skips;
+  bool operator==(const ModelHeader&) const = default;
+};
+/// The header that describes `config`, as save() writes it.
+ModelHeader header_of(const SegNetConfig& config);
+/// The network a model file's header describes (torch-free, so it is fuzzed alone). Throws
+/// InputError naming `path` when a field is missing or has the wrong count, the format is not the
+/// supported one, or the network is not valid.
+SegNetConfig config_from_header(const ModelHeader& header, const std::string& path);
 
 /// Input sizes are padded up to a multiple of this (five 2x2 poolings) and the output cropped back.
 inline constexpr int kSizeMultiple = 32;
