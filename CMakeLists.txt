@@ -11,6 +11,12 @@ endif()
 
 option(ARA_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(ARA_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(ARA_FUZZ "Build the libFuzzer targets of fuzz/ (clang; scripts/fuzz.sh)" OFF)
+if(ARA_FUZZ)
+  # Every library gets libFuzzer's coverage and the sanitizers; fuzz/ links the fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Warnings apply to our targets only; third-party headers are included as SYSTEM.
 add_library(ara_warnings INTERFACE)
@@ -48,6 +54,10 @@ add_subdirectory(src/inspection)
 add_subdirectory(bench)
 add_subdirectory(apps/ara)
 include(cmake/ara_install.cmake)  # the data layout, install rules, the exported package ara::
+
+if(ARA_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(ARA_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -21,6 +21,7 @@ packages=(
   libtorch-dev           # the inspection CNN (CPU)
   libgtest-dev libgmock-dev libbenchmark-dev
 )
+packages+=("$@")  # what a script needs besides (scripts/fuzz.sh: the clang toolchain)
 
 missing=()
 for p in "${packages[@]}"; do

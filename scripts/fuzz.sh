@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# Fuzzes every parser of outside input with libFuzzer (docs/fuzzing.md): installs the clang-16
+# toolchain when missing, builds the fuzz/ targets in build-fuzz/ (ARA_FUZZ=ON: ASan, UBSan) and runs
+# each on a copy of its seed corpus fuzz/corpus/<name>/ (the repository's corpus is never written).
+# Fails on any crash, sanitizer report, leak, uncaught exception, failed property, input slower than
+# 1 s or over the memory limit; the input that did it is kept in $ARA_FUZZ_OUT.
+#
+#   ARA_FUZZ_SECONDS  per target (default 3: about 30 s for all)   ARA_FUZZ_TARGETS  names (default all)
+#   ARA_FUZZ_SEED     libFuzzer's seed (default 1)                 ARA_FUZZ_OUT      findings (default out/fuzz)
+#   ARA_FUZZ_BUILD_DIR (default build-fuzz)                        ARA_FUZZ_JOBS     build jobs (default 2)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+seconds=${ARA_FUZZ_SECONDS:-3}
+seed=${ARA_FUZZ_SEED:-1}
+build=${ARA_FUZZ_BUILD_DIR:-build-fuzz}
+out=${ARA_FUZZ_OUT:-out/fuzz}
+
+# clang-16: clang-14 cannot compile libstdc++ 12's <ranges>. libomp: the configure of bench/ wants
+# OpenMP from clang too. llvm-16: its symbolizer names the lines in a finding's stack.
+./scripts/install-deps.sh clang-16 libclang-rt-16-dev libomp-16-dev llvm-16
+
+mkdir -p "$build"
+cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++-16 -DARA_FUZZ=ON -DARA_BUILD_TESTS=OFF \
+  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
+# Only the fuzz targets and the libraries they parse with: no tests, apps or libtorch code.
+cmake --build "$build" --target fuzz_all -j "${ARA_FUZZ_JOBS:-2}"
+
+if [ -n "${ARA_FUZZ_TARGETS:-}" ]; then
+  read -r -a targets <<< "$ARA_FUZZ_TARGETS"
+else
+  targets=()
+  for src in fuzz/fuzz_*.cpp; do targets+=("$(basename "$src" .cpp | sed 's/^fuzz_//')"); done
+fi
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$out"
+export TMPDIR="$work"  # fuzz_pcd's input file
+export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-16/bin/llvm-symbolizer
+export UBSAN_OPTIONS=print_stacktrace=1
+export LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0
+
+failed=()
+start=$SECONDS
+for name in "${targets[@]}"; do
+  [ -d "fuzz/corpus/$name" ] || { echo "fuzz: no seed corpus fuzz/corpus/$name" >&2; exit 1; }
+  mkdir -p "$work/corpus/$name"
+  cp fuzz/corpus/"$name"/* "$work/corpus/$name/"
+  dict=()
+  [ -f "fuzz/dict/$name.dict" ] && dict=(-dict="fuzz/dict/$name.dict")
+  log="$work/$name.log"
+  rc=0
+  "$build/fuzz/fuzz_$name" "$work/corpus/$name" "${dict[@]}" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 \
+    -detect_leaks=1 -seed="$seed" -print_final_stats=1 -artifact_prefix="$out/$name-" > "$log" 2>&1 || rc=$?
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
+  if [ "$rc" -eq 0 ]; then
+    printf 'fuzz %-18s ok    %9s executions in %s s\n' "$name" "${execs:-?}" "$seconds"
+  else
+    printf 'fuzz %-18s FAIL  (exit %s) after %s executions; the input is in %s/%s-*\n' "$name" "$rc" "${execs:-?}" "$out" "$name"
+    grep -E -A40 'ERROR:|SUMMARY|fuzz property failed|terminate called|deadly signal|timeout' "$log" | head -60
+    failed+=("$name")
+  fi
+done
+echo "fuzz: ${#targets[@]} targets in $((SECONDS - start)) s, ${#failed[@]} failed${failed:+: ${failed[*]}}"
+[ ${#failed[@]} -eq 0 ]
