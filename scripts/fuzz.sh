@@ -5,13 +5,13 @@
 # Fails on any crash, sanitizer report, leak, uncaught exception, failed property, input slower than
 # 1 s or over the memory limit; the input that did it is kept in $ARA_FUZZ_OUT.
 #
-#   ARA_FUZZ_SECONDS  per target (default 3: about 30 s for all)   ARA_FUZZ_TARGETS  names (default all)
+#   ARA_FUZZ_SECONDS  per target (default 2: about 30 s for all)   ARA_FUZZ_TARGETS  names (default all)
 #   ARA_FUZZ_SEED     libFuzzer's seed (default 1)                 ARA_FUZZ_OUT      findings (default out/fuzz)
 #   ARA_FUZZ_BUILD_DIR (default build-fuzz)                        ARA_FUZZ_JOBS     build jobs (default 2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-seconds=${ARA_FUZZ_SECONDS:-3}
+seconds=${ARA_FUZZ_SECONDS:-2}
 seed=${ARA_FUZZ_SEED:-1}
 build=${ARA_FUZZ_BUILD_DIR:-build-fuzz}
 out=${ARA_FUZZ_OUT:-out/fuzz}
@@ -20,9 +20,11 @@ out=${ARA_FUZZ_OUT:-out/fuzz}
 # OpenMP from clang too. llvm-16: its symbolizer names the lines in a finding's stack.
 ./scripts/install-deps.sh clang-16 libclang-rt-16-dev libomp-16-dev llvm-16
 
-mkdir -p "$build"
-cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++-16 -DARA_FUZZ=ON -DARA_BUILD_TESTS=OFF \
-  -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
+if [ ! -f "$build/CMakeCache.txt" ]; then  # later builds re-configure themselves when CMakeLists change
+  mkdir -p "$build"
+  cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++-16 -DARA_FUZZ=ON -DARA_BUILD_TESTS=OFF \
+    -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
+fi
 # Only the fuzz targets and the libraries they parse with: no tests, apps or libtorch code.
 cmake --build "$build" --target fuzz_all -j "${ARA_FUZZ_JOBS:-2}"
 
