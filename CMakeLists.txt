@@ -11,6 +11,12 @@ endif()
 
 option(ARA_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(ARA_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(ARA_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
+if(ARA_SANITIZE)
+  # Any report aborts the program (-fno-sanitize-recover): a test cannot pass over one.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 option(ARA_FUZZ "Build the libFuzzer targets of fuzz/ (clang; scripts/fuzz.sh)" OFF)
 if(ARA_FUZZ)
   # Every library gets libFuzzer's coverage and the sanitizers; fuzz/ links the fuzzer's main.

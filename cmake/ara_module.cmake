@@ -10,6 +10,9 @@ function(ara_module name)
   target_include_directories(ara_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   # The warnings are ours to build with, not an installed library's users' (a static library exports its private links).
   target_link_libraries(ara_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE $<BUILD_INTERFACE:ara_warnings> ${ARG_PRIVATE_DEPS})
+  if(ARA_SANITIZE)
+    target_link_options(ara_${name} INTERFACE -fsanitize=address,undefined)  # whoever links a sanitized library needs the runtimes
+  endif()
 endfunction()
 
 # ara_test(<module> SOURCES ...): one GoogleTest binary per module, registered with ctest.
