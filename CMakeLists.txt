@@ -13,8 +13,11 @@ option(ARA_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(ARA_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ARA_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 if(ARA_SANITIZE)
-  # Any report aborts the program (-fno-sanitize-recover): a test cannot pass over one.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # Any report aborts the program (-fno-sanitize-recover): a test cannot pass over one. Eigen drops
+  # its glibc-malloc-is-aligned assumption under ASan, so our code would free PCL's clouds (allocated
+  # by Debian's uninstrumented PCL with plain malloc) with its handmade aligned free; keeping the
+  # assumption keeps one allocator ABI (Eigen asserts each malloc'd block is aligned).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 option(ARA_FUZZ "Build the libFuzzer targets of fuzz/ (clang; scripts/fuzz.sh)" OFF)

@@ -98,7 +98,7 @@ void check_header_promise(const std::string& path) {
   }
   const auto file_size = static_cast<double>(std::filesystem::file_size(path));
   if (promised > expansion * file_size)
-    throw InputError(fmt::format("{}: the PCD header promises {:.0f} bytes of points, more than its {:.0f} bytes can hold", path,
+    throw InputError(fmt::format("{}: truncated PCD file: the header promises {:.0f} bytes of points, more than its {:.0f} bytes can hold", path,
                                  promised, file_size));
 }
 
