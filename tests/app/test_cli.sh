@@ -6,23 +6,8 @@ ara="$1"
 src="$2"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-passed=0
-failed=0
-
-expect() {  # expect NAME WANT_RC GREP_PATTERN(stdout+stderr) -- command...
-  local name="$1" want="$2" pattern="$3"
-  shift 4
-  local output rc
-  output=$("$@" 2>&1)
-  rc=$?
-  if [ "$rc" -eq "$want" ] && grep -q -- "$pattern" <<<"$output"; then
-    passed=$((passed + 1))
-  else
-    failed=$((failed + 1))
-    echo "FAIL $name: exit $rc (want $want), output:"
-    echo "$output" | head -5
-  fi
-}
+# shellcheck source=expect.sh
+. "$(dirname "$0")/expect.sh"
 
 expect_jq() {  # expect_jq NAME JQ_FILTER JSON_FILE: the filter holds (jq -e) on the file's JSON
   if jq -e "$2" "$3" >/dev/null 2>&1; then

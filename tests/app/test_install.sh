@@ -10,23 +10,8 @@ cxx="$3"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 prefix="$tmp/prefix"
-passed=0
-failed=0
-
-expect() {  # expect NAME WANT_RC GREP_PATTERN(stdout+stderr) -- command...
-  local name="$1" want="$2" pattern="$3"
-  shift 4
-  local output rc
-  output=$("$@" 2>&1)
-  rc=$?
-  if [ "$rc" -eq "$want" ] && grep -q -- "$pattern" <<<"$output"; then
-    passed=$((passed + 1))
-  else
-    failed=$((failed + 1))
-    echo "FAIL $name: exit $rc (want $want), output:"
-    echo "$output" | head -5
-  fi
-}
+# shellcheck source=expect.sh
+. "$(dirname "$0")/expect.sh"
 
 if ! "$cmake" --install "$build" --prefix "$prefix" >"$tmp/install.log" 2>&1; then
   echo "FAIL cmake --install:"
