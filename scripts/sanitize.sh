@@ -13,4 +13,7 @@ supp="$PWD/tests/sanitizers"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
-(cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" --timeout 1500)
+# determinism_under_load is left out: it runs test_planning twice more (15-20 min under ASan beside
+# its busy loops), which this run already runs once under the sanitizers; what it checks, identical
+# results under load, test.sh's run checks.
+(cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" --timeout 1500 -E '^determinism_under_load$')
