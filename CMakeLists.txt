@@ -60,6 +60,8 @@ add_subdirectory(src/localization)
 add_subdirectory(src/control)
 add_subdirectory(src/planning)
 add_subdirectory(src/inspection)
+add_subdirectory(src/hal)
+add_subdirectory(src/sim)
 add_subdirectory(bench)
 add_subdirectory(apps/ara)
 include(cmake/ara_install.cmake)  # the data layout, install rules, the exported package ara::

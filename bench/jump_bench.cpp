@@ -7,15 +7,11 @@
 
 #include "ara/kinematics/ik.hpp"
 #include "ara/planning/jump_planner.hpp"
+#include "ara/sim/scene.hpp"
 #include "ara/world/builders.hpp"
 #include "render_bench.hpp"
 
 namespace ara::bench {
-planning::Mesh mesh_of(const world::Member& m) {
-  const world::MemberMesh mm = world::member_mesh(m);
-  return {m.name, mm.vertices, mm.triangles};
-}
-
 namespace {
 using kinematics::JointVector;
 
@@ -87,7 +83,7 @@ nlohmann::json bench_jump(const JumpBenchOptions& o) {
     ++attempts;
     const Query q = make_query(types[made % 4], rng);
     std::vector<planning::Mesh> env;
-    for (const auto& m : q.scene) env.push_back(mesh_of(m));
+    for (const auto& m : q.scene) env.push_back(sim::mesh_of(m));
     const planning::CollisionChecker checker(robot, env);
     planning::ContactAllowance allow{"floor", "target"};
     // Feasible: the landing pose and the stand-off 2 cm above it have IK solutions, the landing

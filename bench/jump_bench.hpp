@@ -17,9 +17,6 @@ struct JumpBenchOptions {
   std::string urdf;  // the robot model (URDF)
 };
 
-/// A world member as the planner's plain collision mesh (world frame; planning does not include world).
-planning::Mesh mesh_of(const world::Member& member);
-
 /// Feasible queries over four scene types (floor to a perpendicular wall, floor to a plate 7 cm
 /// lower, across a gap, wall to floor), each solved by every `JumpPlanner`: {"ours": {...}, "plain": {...},
 /// "plain_simplify_max": {...}} with success, validity at 0.005 rad, time and path length.

@@ -15,6 +15,7 @@
 #include <pcl/point_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
+#include "ara/core/robot_facts.hpp"
 #include "ara/world/rgbd_camera.hpp"
 #include "ara/world/scenes.hpp"
 #include "render_bench.hpp"
@@ -187,7 +188,7 @@ class SingleThreaded {
 }  // namespace
 
 nlohmann::json bench_perception(const PerceptionBenchOptions& o) {
-  const Eigen::Isometry3d T_base_camera = world::load_camera_mount(o.robot_yaml);
+  const Eigen::Isometry3d T_base_camera = core::load_robot_facts(o.robot_yaml).T_base_camera;
   const auto scenes = world::perception_scenes(o.seed);
   std::vector<core::Cloud> frames;
   for (std::size_t i = 0; i < scenes.size() && static_cast<int>(frames.size()) < o.frames; i += std::max<std::size_t>(1, scenes.size() / o.frames)) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "ara/core/robot_facts.hpp"
 #include "ara/core/pose.hpp"
 
 namespace ara::bench {
@@ -88,7 +89,7 @@ nlohmann::json decision_json(const perception::Decision& d) {
 }
 
 std::vector<SceneOutcome> evaluate_scenes(const EvalOptions& o) {
-  const Eigen::Isometry3d T_base_camera = world::load_camera_mount(o.robot_yaml);
+  const Eigen::Isometry3d T_base_camera = core::load_robot_facts(o.robot_yaml).T_base_camera;
   world::CameraModel noiseless = o.camera;
   noiseless.noise.enabled = false;
   noiseless.dropout = 0;

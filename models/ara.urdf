@@ -6,7 +6,9 @@
      "z = the surface's outward normal" for either foot. Collision boxes: the feet 0.19 x 0.21 x
      0.112 m (the lab's body box), the links 0.07 m square around the chain. Our choices, stated:
      wheel frames at the feet's sides, magnet-array frames 1 mm above each sole, and the RGB-D
-     camera on a mast on foot A (config/robot.yaml's mount: 0.10 m ahead, 0.55 m up, 45 deg down). -->
+     camera on a mast on foot A (config/robot.yaml's mount: 0.10 m ahead, 0.55 m up, 45 deg down).
+     Joint efforts (30 N m) are ours too: the simulated jump of the paper peaks at about 20 N m
+     (ara sim --scenario jump, peak_joint_torque_nm), and 10 N m could not lift foot B. -->
 <robot name="ara">
   <link name="base_link">
     <collision><origin xyz="0 0 0.056" rpy="0 0 0"/><geometry><box size="0.19 0.21 0.112"/></geometry></collision>
@@ -15,7 +17,7 @@
     <parent link="base_link"/><child link="link1"/>
     <origin xyz="0 0 0.163" rpy="0 0.4084 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.4584" upper="0.6416" effort="10" velocity="0.5"/>
+    <limit lower="-1.4584" upper="0.6416" effort="30" velocity="0.5"/>
   </joint>
   <link name="link1">
     <collision><origin xyz="0 0 0.0445" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.089"/></geometry></collision>
@@ -24,7 +26,7 @@
     <parent link="link1"/><child link="link2"/>
     <origin xyz="0 0 0.089" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-2.8" upper="2.8" effort="10" velocity="0.5"/>
+    <limit lower="-2.8" upper="2.8" effort="30" velocity="0.5"/>
   </joint>
   <link name="link2">
     <collision><origin xyz="0 0 0.0425" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.085"/></geometry></collision>
@@ -33,7 +35,7 @@
     <parent link="link2"/><child link="link3"/>
     <origin xyz="0 0 0.085" rpy="0 -0.314593 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.1858407346" upper="0.2641592654" effort="10" velocity="0.5"/>
+    <limit lower="-1.1858407346" upper="0.2641592654" effort="30" velocity="0.5"/>
   </joint>
   <link name="link3">
     <collision><origin xyz="0 0 0.07606" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.15212"/></geometry></collision>
@@ -42,7 +44,7 @@
     <parent link="link3"/><child link="link4"/>
     <origin xyz="0 0 0.15212" rpy="0 -0.879646 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.620354" upper="0.849646" effort="10" velocity="0.5"/>
+    <limit lower="-0.620354" upper="0.849646" effort="30" velocity="0.5"/>
   </joint>
   <link name="link4">
     <collision><origin xyz="0 0 0.0425" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.085"/></geometry></collision>
@@ -51,7 +53,7 @@
     <parent link="link4"/><child link="link5"/>
     <origin xyz="0 0 0.085" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-2.8" upper="2.8" effort="10" velocity="0.5"/>
+    <limit lower="-2.8" upper="2.8" effort="30" velocity="0.5"/>
   </joint>
   <link name="link5">
     <collision><origin xyz="0 0 0.0445" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.089"/></geometry></collision>
@@ -60,7 +62,7 @@
     <parent link="link5"/><child link="link6"/>
     <origin xyz="0 0 0.089" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.05" upper="1.05" effort="10" velocity="0.5"/>
+    <limit lower="-1.05" upper="1.05" effort="30" velocity="0.5"/>
   </joint>
   <link name="link6">
     <collision><origin xyz="0 0 0.0255" rpy="0 0 0"/><geometry><box size="0.07 0.07 0.051"/></geometry></collision>

@@ -18,6 +18,7 @@ packages=(
   liborocos-kdl-dev      # baseline inverse kinematics
   libfcl-dev             # collision checking for jump planning
   libompl-dev            # RRT-Connect for jump planning
+  libmujoco-dev          # physics of the simulated robot (ara::sim)
   libtorch-dev           # the inspection CNN (CPU)
   libgtest-dev libgmock-dev libbenchmark-dev
 )

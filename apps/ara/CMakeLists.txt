@@ -3,8 +3,8 @@ add_library(ara_cli STATIC cli.cpp)
 target_link_libraries(ara_cli PUBLIC ara::core ara::world CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE fmt::fmt ara_warnings)
 target_include_directories(ara_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_executable(ara main.cpp world_verb.cpp render_verb.cpp perceive_verb.cpp perception_viz.cpp ik_verb.cpp localize_verb.cpp control_verb.cpp plot.cpp plan_jump_verb.cpp jump_viz.cpp bench_verb.cpp)
-target_link_libraries(ara PRIVATE ara_cli ara::core ara::world ara::bench ara::perception ara::kinematics ara::localization ara::control ara::planning CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt ara_warnings opencv_core opencv_imgproc opencv_imgcodecs)
+add_executable(ara main.cpp world_verb.cpp render_verb.cpp perceive_verb.cpp perception_viz.cpp ik_verb.cpp localize_verb.cpp control_verb.cpp plot.cpp plan_jump_verb.cpp jump_viz.cpp bench_verb.cpp sim_verb.cpp)
+target_link_libraries(ara PRIVATE ara_cli ara::core ara::world ara::bench ara::perception ara::kinematics ara::localization ara::control ara::planning ara::sim CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt ara_warnings opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(ara SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 add_executable(ara-inspection inspection_main.cpp inspection_verb.cpp)

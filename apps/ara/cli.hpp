@@ -30,6 +30,7 @@ void add_localize_verb(CLI::App& app, Output& out, std::function<void()>& run); 
 void add_control_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_world_verb(CLI::App& app, Output& out, std::function<void()>& run);
+void add_sim_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run);  // after `bench` (adds `bench segment`)
 /// The verbs that ara-inspection runs (besides `bench segment`).
 const std::vector<std::string>& inspection_verbs();

@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
     ara::app::add_control_verb(app, out, run);
     ara::app::add_fk_verb(app, out, run);
     ara::app::add_plan_jump_verb(app, out, run);
+    ara::app::add_sim_verb(app, out, run);
     ara::app::add_ik_verb(app, out, run);
     ara::app::add_bench_verb(app, out, run);
     // Listed for --help; never parsed here (main hands them to ara-inspection first).

@@ -2,6 +2,7 @@
 // a camera pose); ara eval perception: accuracy over the seeded ground-truth scenes.
 #include <fmt/format.h>
 
+#include "ara/core/robot_facts.hpp"
 #include "ara/core/cloud_io.hpp"
 #include "ara/core/error.hpp"
 #include "ara/core/pose.hpp"
@@ -67,7 +68,7 @@ void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       if (a->extrinsics.empty() && a->robot.empty())
         throw core::InputError("perceive: give --extrinsics X Y Z QX QY QZ QW or --robot config/robot.yaml");
       const Eigen::Isometry3d T_base_camera =
-          a->extrinsics.empty() ? world::load_camera_mount(a->robot) : core::pose_from_7(a->extrinsics);
+          a->extrinsics.empty() ? core::load_robot_facts(a->robot).T_base_camera : core::pose_from_7(a->extrinsics);
       core::Cloud cloud;
       if (!a->world.empty()) {
         if (!a->cloud.empty()) throw core::InputError("perceive: give a CLOUD or --world, not both");

@@ -8,7 +8,7 @@
 #include "ara/planning/jump_executor.hpp"
 #include "ara/world/world.hpp"
 #include "cli.hpp"
-#include "jump_bench.hpp"
+#include "ara/sim/scene.hpp"
 #include "jump_viz.hpp"
 
 namespace ara::app {
@@ -47,21 +47,13 @@ void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) 
       const Eigen::Isometry3d T_world_base = core::pose_from_7(a->standing);
       const kinematics::RobotModel robot = kinematics::load_robot_model(a->urdf.path());
       const Eigen::Isometry3d T_base_world = T_world_base.inverse();
-      std::vector<planning::Mesh> env;
-      std::string standing_surface;
-      for (const auto& m : w.members) {
-        planning::Mesh mesh = bench::mesh_of(m);
-        for (auto& v : mesh.vertices) v = T_base_world * v;
-        env.push_back(std::move(mesh));
-        if (standing_surface.empty() && world::on_top_face(m, T_world_base.translation(), 2e-3)) standing_surface = m.name;
-      }
+      const std::vector<planning::Mesh> env = sim::environment_in(w, T_world_base);
+      const std::string standing_surface = sim::standing_member(w, T_world_base);
       if (standing_surface.empty()) throw core::InputError("plan-jump: the standing foot's pose is not on any member's top face");
       std::vector<planning::LandingCandidate> candidates;
       for (std::size_t i = 0; i < a->targets.size() / 7; ++i) {
         const Eigen::Isometry3d T_world_target = core::pose_from_7(std::span<const double>(a->targets).subspan(7 * i, 7));
-        planning::LandingCandidate c{T_base_world * T_world_target, ""};
-        for (const auto& m : w.members)
-          if (c.surface.empty() && world::on_top_face(m, T_world_target.translation(), 2e-3)) c.surface = m.name;
+        const planning::LandingCandidate c{T_base_world * T_world_target, sim::standing_member(w, T_world_target)};
         if (c.surface.empty()) throw core::InputError(fmt::format("plan-jump: target {} is not on any member's top face", i));
         candidates.push_back(c);
       }

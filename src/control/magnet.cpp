@@ -32,7 +32,14 @@ void validate_pid(const char* field, const PidGains& g) {
 
 }  // namespace
 
-const char* to_string(MagnetMode m) { return m == MagnetMode::untouched ? "untouched" : "touched"; }
+const char* to_string(MagnetMode m) {
+  switch (m) {
+    case MagnetMode::untouched: return "untouched";
+    case MagnetMode::touched: return "touched";
+    case MagnetMode::released: return "released";
+  }
+  return "?";
+}
 
 const char* to_string(MagnetStatus s) {
   switch (s) {
@@ -40,6 +47,7 @@ const char* to_string(MagnetStatus s) {
     case MagnetStatus::untouched: return "untouched";
     case MagnetStatus::touched: return "touched";
     case MagnetStatus::fault: return "fault";
+    case MagnetStatus::released: return "released";
   }
   return "?";
 }
@@ -155,7 +163,7 @@ void MagnetArrayPlant::substep(int i, double voltage, double h) {
     s.current = voltage / r;
     return;
   }
-  const double magnet = force_scale_ * magnet_force(p_, s.gap);
+  const double magnet = force_scale_ * magnet_force(p_, s.gap + s.steel);
   const double drive = k * transmission_ / r * voltage;  // N, before the back-EMF
   const double damping = k * k * transmission_ * transmission_ / r + p_.friction_scale[i] * p_.viscous_friction_n_s_per_m;
   const double load_friction = 1.0 / p_.screw_efficiency - 1.0;
@@ -186,7 +194,7 @@ double MagnetArrayPlant::read_one(int i) {
   } else if (s.sensor_fault == MagnetSensorFault::out_of_range) {
     reading = kNaN;
   } else {
-    const double distance = s.gap + s.bias;
+    const double distance = s.gap + s.steel + s.bias;
     if (distance < p_.sensor_range_min_m || distance > p_.sensor_range_max_m) {
       reading = kNaN;
     } else {
@@ -230,6 +238,9 @@ void MagnetControlParams::validate() const {
   core::require_in_range("magnet_control.press_pwm", press_pwm, 0.0, pwm_limit);
   core::require_in_range("magnet_control.hold_pwm", hold_pwm, 0.0, pwm_limit);
   core::require_ordered("magnet_control.valid_min_m", valid_min_m, "magnet_control.valid_max_m", valid_max_m);
+  if (released_gap_m <= untouched_gap_m || released_gap_m >= valid_max_m)
+    throw core::ParameterError(fmt::format("magnet_control.released_gap_m ({}) must lie between magnet_control.untouched_gap_m ({}) and valid_max_m ({})",
+                                           released_gap_m, untouched_gap_m, valid_max_m));
   if (untouched_gap_m >= valid_max_m)
     throw core::ParameterError(fmt::format("magnet_control.untouched_gap_m ({}) must be below magnet_control.valid_max_m ({})",
                                            untouched_gap_m, valid_max_m));
@@ -292,6 +303,10 @@ void MagnetArrayController::reset(MagnetMode mode) {
     setpoint_ = ramp_target_ = p_.untouched_gap_m;
     start_phase(Phase::track);
     status_ = MagnetStatus::moving;
+  } else if (mode == MagnetMode::released) {
+    setpoint_ = ramp_target_ = p_.released_gap_m;
+    start_phase(Phase::released);
+    status_ = MagnetStatus::released;
   } else {
     setpoint_ = ramp_target_ = 0.0;
     start_phase(Phase::touched);
@@ -303,8 +318,8 @@ void MagnetArrayController::set_target(MagnetMode mode) {
   if (status_ == MagnetStatus::fault || mode == target_) return;
   target_ = mode;
   ramp_from_measurement_ = true;  // the ramp starts where the array is
-  if (mode == MagnetMode::untouched) {
-    ramp_target_ = p_.untouched_gap_m;
+  if (mode == MagnetMode::untouched || mode == MagnetMode::released) {
+    ramp_target_ = mode == MagnetMode::untouched ? p_.untouched_gap_m : p_.released_gap_m;
     start_phase(Phase::track);
   } else {
     ramp_target_ = -p_.contact_zone_m;  // below the steel, so the last stretch is driven
@@ -352,7 +367,7 @@ void MagnetArrayController::latch(MagnetFault fault, MagnetFaultSide side, doubl
 
 MagnetCommand MagnetArrayController::update(const MagnetMeasurement& m) {
   ++step_;
-  if (status_ == MagnetStatus::fault) return hold();
+  if (status_ == MagnetStatus::fault || phase_ == Phase::released) return hold();  // released: self-locking screws hold it
   const double raw[2] = {m.gap_left_m, m.gap_right_m};
   const MagnetFaultSide which[2] = {MagnetFaultSide::left, MagnetFaultSide::right};
 
@@ -365,6 +380,7 @@ MagnetCommand MagnetArrayController::update(const MagnetMeasurement& m) {
       continue;
     }
     valid = false;
+    if (target_ == MagnetMode::released) continue;  // lifting off: the steel may already be out of reach
     if (++s.invalid_count >= p_.out_of_range_samples) {
       latch(MagnetFault::sensor_out_of_range, which[i], raw[i]);
       return hold();
@@ -450,6 +466,10 @@ MagnetCommand MagnetArrayController::update(const MagnetMeasurement& m) {
                            std::abs(f1 - ramp_target_) <= p_.settle_band_m;
       band_count_ = in_band ? band_count_ + 1 : 0;
       status_ = band_count_ >= p_.settle_samples ? MagnetStatus::untouched : MagnetStatus::moving;
+      if (status_ == MagnetStatus::untouched && target_ == MagnetMode::released) {
+        start_phase(Phase::released);
+        status_ = MagnetStatus::released;
+      }
       break;
     }
     case Phase::descend: {
@@ -479,6 +499,8 @@ MagnetCommand MagnetArrayController::update(const MagnetMeasurement& m) {
     case Phase::touched:
       u[0] = u[1] = -p_.hold_pwm;
       status_ = MagnetStatus::touched;
+      break;
+    case Phase::released:
       break;
   }
   for (int i = 0; i < 2; ++i) {

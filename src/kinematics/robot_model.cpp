@@ -113,6 +113,7 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& source, 
       k.lower = j->limits->lower;
       k.upper = j->limits->upper;
       k.velocity = j->limits->velocity;
+      k.effort = j->limits->effort;
       k.robot_index = static_cast<int>(joints.size());
       joints.push_back(k);
       pending = Eigen::Isometry3d::Identity();

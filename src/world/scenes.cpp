@@ -12,20 +12,6 @@
 
 namespace ara::world {
 
-Eigen::Isometry3d parse_camera_mount(const std::string& yaml, const std::string& source) {
-  const core::YamlMap root = core::YamlMap::parse(yaml, source);
-  const core::YamlMap robot = root.map("robot");
-  const Eigen::Isometry3d mount = core::read_pose(robot.map("camera_mount"));
-  robot.get<Eigen::Vector2d>("foot_footprint");
-  robot.finish();
-  root.finish();
-  return mount;
-}
-
-Eigen::Isometry3d load_camera_mount(const std::string& robot_yaml) {
-  return parse_camera_mount(core::read_text_file(robot_yaml), robot_yaml);
-}
-
 int supporting_member(const World& world, const Eigen::Isometry3d& pose, double length, double width, double height_tol,
                       double angle_tol_deg) {
   const double cos_tol = std::cos(angle_tol_deg * std::numbers::pi / 180.0);

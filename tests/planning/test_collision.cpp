@@ -6,7 +6,7 @@
 #include "ara/core/error.hpp"
 #include "ara/planning/collision.hpp"
 #include "ara/world/builders.hpp"
-#include "jump_bench.hpp"
+#include "ara/sim/scene.hpp"
 #include "robot_fixture.hpp"
 
 using namespace ara;
@@ -82,7 +82,7 @@ TEST(Collision, EnvironmentAgreesWithAnExactBoxTestAndHonoursAllowedContacts) {
   // A plate (a box, so the exact test applies) hovering in the arm's workspace.
   const world::Member plate = world::plate("plate", Eigen::Translation3d(0.25, 0.05, 0.45) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()),
                                            0.3, 0.25, 0.02);
-  const planning::CollisionChecker checker(robot(), {bench::mesh_of(plate)});
+  const planning::CollisionChecker checker(robot(), {sim::mesh_of(plate)});
   const Obb plate_box{plate.pose * Eigen::Translation3d(0, 0, -0.01), Eigen::Vector3d(0.15, 0.125, 0.01)};
   std::mt19937_64 rng(22);
   SCOPED_TRACE("seed 22");
@@ -107,7 +107,7 @@ TEST(Collision, EnvironmentAgreesWithAnExactBoxTestAndHonoursAllowedContacts) {
   // The standing foot resting on its surface: a contact only when it is not the allowed one.
   const world::Member floor = world::plate("floor", Eigen::Isometry3d::Identity(), 1.0, 1.0, 0.012);
   const world::Member sunk = world::plate("floor", Eigen::Translation3d(0, 0, 0.002) * Eigen::Isometry3d::Identity(), 1.0, 1.0, 0.012);
-  const planning::CollisionChecker on_floor(robot(), {bench::mesh_of(sunk)});
+  const planning::CollisionChecker on_floor(robot(), {sim::mesh_of(sunk)});
   kinematics::JointVector q = robot().a_to_b.mid_range();
   const auto r = on_floor.check(q);
   ASSERT_TRUE(r.collision);
@@ -141,7 +141,7 @@ TEST(Collision, NearContactAgreesWithTheExactTestOnBothSidesOfTheEarlyOuts) {
         for (std::size_t b = a + 1; b < boxes.size(); ++b) self = self || (std::abs(idx[a] - idx[b]) > 1 && overlap(boxes[a], boxes[b]));
       }
       if (self) break;
-      const planning::CollisionChecker checker(robot(), {bench::mesh_of(plate)});
+      const planning::CollisionChecker checker(robot(), {sim::mesh_of(plate)});
       ASSERT_EQ(checker.check(q).collision, env) << "gap " << gap << " q = " << q.transpose();
       (gap > 0 ? apart : touching) += env ? 0 : 1;
     }
@@ -153,7 +153,7 @@ TEST(Collision, NearContactAgreesWithTheExactTestOnBothSidesOfTheEarlyOuts) {
   const kinematics::JointVector q = robot().a_to_b.mid_range();
   for (const double gap : {2e-4, -2e-4}) {
     const world::Member floor = world::plate("floor", Eigen::Isometry3d(Eigen::Translation3d(0, 0, -gap)), 1.0, 1.0, 0.012);
-    const planning::CollisionChecker checker(robot(), {bench::mesh_of(floor)});
+    const planning::CollisionChecker checker(robot(), {sim::mesh_of(floor)});
     EXPECT_EQ(checker.check(q).collision, gap < 0) << "gap " << gap << ": " << checker.check(q).first;
   }
 }
@@ -163,7 +163,7 @@ TEST(Collision, FootBAsTheBaseIsTheSameRobotSeenFromTheOtherFoot) {
   // exact test on the boxes posed in that frame, and with the foot-A checker of the same scene.
   const world::Member plate = world::plate("plate", Eigen::Translation3d(0.25, 0.05, 0.45) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()),
                                            0.3, 0.25, 0.02);
-  const planning::CollisionChecker checker_b(robot(), {bench::mesh_of(plate)}, planning::BaseFoot::b);
+  const planning::CollisionChecker checker_b(robot(), {sim::mesh_of(plate)}, planning::BaseFoot::b);
   const Obb plate_box{plate.pose * Eigen::Translation3d(0, 0, -0.01), Eigen::Vector3d(0.15, 0.125, 0.01)};
   std::mt19937_64 rng(24);
   SCOPED_TRACE("seed 24");
@@ -188,7 +188,7 @@ TEST(Collision, FootBAsTheBaseIsTheSameRobotSeenFromTheOtherFoot) {
       // The same plate expressed in foot A's frame, checked with foot A as the base.
       world::Member in_a = plate;
       in_a.pose = T_b_a.inverse() * plate.pose;
-      const planning::CollisionChecker checker_a(robot(), {bench::mesh_of(in_a)});
+      const planning::CollisionChecker checker_a(robot(), {sim::mesh_of(in_a)});
       EXPECT_EQ(checker_a.check(q).collision, self || env) << "q = " << q.transpose();
     }
   }
@@ -196,7 +196,7 @@ TEST(Collision, FootBAsTheBaseIsTheSameRobotSeenFromTheOtherFoot) {
 
   // Foot B standing on its floor: allowed for foot B (the standing foot now), not for foot A.
   const world::Member sunk = world::plate("floor", Eigen::Translation3d(0, 0, 0.002) * Eigen::Isometry3d::Identity(), 1.0, 1.0, 0.012);
-  const planning::CollisionChecker on_floor(robot(), {bench::mesh_of(sunk)}, planning::BaseFoot::b);
+  const planning::CollisionChecker on_floor(robot(), {sim::mesh_of(sunk)}, planning::BaseFoot::b);
   const kinematics::JointVector q = robot().a_to_b.mid_range();
   const auto r = on_floor.check(q);
   ASSERT_TRUE(r.collision);

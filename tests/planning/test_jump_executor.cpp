@@ -7,7 +7,7 @@
 #include "ara/kinematics/ik.hpp"
 #include "ara/planning/jump_executor.hpp"
 #include "ara/world/builders.hpp"
-#include "jump_bench.hpp"
+#include "ara/sim/scene.hpp"
 #include "robot_fixture.hpp"
 
 using namespace ara;
@@ -20,8 +20,8 @@ using test::robot;
 // Foot A on a floor plate (foot B's mobile place, 0.3 m behind, on it too), a landing plate beyond
 // a gap at the same height.
 std::vector<Mesh> scene() {
-  return {bench::mesh_of(world::plate("floor", Eigen::Isometry3d(Eigen::Translation3d(-0.15, 0, 0)), 0.7, 0.5, 0.012)),
-          bench::mesh_of(world::plate("target", Eigen::Isometry3d(Eigen::Translation3d(0.6, 0.1, 0)), 0.7, 0.8, 0.01))};
+  return {sim::mesh_of(world::plate("floor", Eigen::Isometry3d(Eigen::Translation3d(-0.15, 0, 0)), 0.7, 0.5, 0.012)),
+          sim::mesh_of(world::plate("target", Eigen::Isometry3d(Eigen::Translation3d(0.6, 0.1, 0)), 0.7, 0.8, 0.01))};
 }
 
 // Two landing poses on the target plate from which the follower can also reach its place (the
@@ -190,13 +190,13 @@ TEST(JumpExecutor, BothFeetMustHaveSteelUnderThem) {
   const auto cands = candidates();
   // A landing plate just big enough for foot B: the follower's place, 0.30 m away, is off it.
   const Eigen::Vector3d c = cands[0].pose.translation();
-  const std::vector<Mesh> small_target = {scene()[0], bench::mesh_of(world::plate("target", Eigen::Isometry3d(Eigen::Translation3d(c)), 0.32, 0.32, 0.01))};
+  const std::vector<Mesh> small_target = {scene()[0], sim::mesh_of(world::plate("target", Eigen::Isometry3d(Eigen::Translation3d(c)), 0.32, 0.32, 0.01))};
   const JumpExecution ex = execute_jump(robot(), small_target, "floor", {cands[0]}, {}, {}, 3);
   EXPECT_EQ(ex.state.phase, JumpPhase::holding);
   EXPECT_EQ(ex.landing.outcomes[0].reason, "the follower's place (-0.30, -0.00) in the landing foot's frame is not on 'target'");
   EXPECT_TRUE(ex.segments.size() == 1 && ex.segments[0].name == "to_convenient");  // it never left P_conv
   // A floor just big enough for foot A: foot B's mobile place is off it, the jump does not start.
-  const std::vector<Mesh> small_floor = {bench::mesh_of(world::plate("floor", Eigen::Isometry3d::Identity(), 0.3, 0.3, 0.012)), scene()[1]};
+  const std::vector<Mesh> small_floor = {sim::mesh_of(world::plate("floor", Eigen::Isometry3d::Identity(), 0.3, 0.3, 0.012)), scene()[1]};
   const JumpExecution none = execute_jump(robot(), small_floor, "floor", cands, {}, {}, 3);
   EXPECT_EQ(none.report, "foot B's place in the mobile configuration (-0.30, 0.00) is not on 'floor'");
   EXPECT_EQ(none.state.phase, JumpPhase::mobile);

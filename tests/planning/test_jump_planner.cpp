@@ -6,6 +6,7 @@
 #include "ara/kinematics/ik.hpp"
 #include "ara/planning/jump_planner.hpp"
 #include "ara/world/builders.hpp"
+#include "ara/sim/scene.hpp"
 #include "jump_bench.hpp"
 #include "robot_fixture.hpp"
 
@@ -21,7 +22,7 @@ TEST(JumpPlanner, FloorToWallLandsExactlyWithAValidTimedPath) {
   const world::Member floor = world::plate("floor", Eigen::Isometry3d::Identity(), 0.5, 0.5, 0.012);
   const world::Member wall = world::plate("target", Eigen::Translation3d(0.35, 0, 0.4) * Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitY()),
                                           0.8, 1.2, 0.012);
-  const planning::CollisionChecker checker(robot(), {bench::mesh_of(floor), bench::mesh_of(wall)});
+  const planning::CollisionChecker checker(robot(), {sim::mesh_of(floor), sim::mesh_of(wall)});
   // The landing pose 0.42 m up and 0.15 m to the side; the foot's yaw within the wall is the first
   // (in 15 deg steps) that the arm reaches, stand-off included.
   const kinematics::IkSolver ik(robot().a_to_b);
@@ -62,7 +63,7 @@ TEST(JumpPlanner, FloorToWallLandsExactlyWithAValidTimedPath) {
 
 TEST(JumpPlanner, UnreachableTargetsAreReportedNotThrown) {
   const world::Member floor = world::plate("floor", Eigen::Isometry3d::Identity(), 0.5, 0.5, 0.012);
-  const planning::CollisionChecker checker(robot(), {bench::mesh_of(floor)});
+  const planning::CollisionChecker checker(robot(), {sim::mesh_of(floor)});
   JointVector conv;
   conv << -0.9, 0.0, -0.6, 0.5, 0.0, 0.0;
   const Eigen::Isometry3d far(Eigen::Translation3d(2.0, 0, 0));

@@ -7,7 +7,7 @@
 #include "ara/kinematics/ik.hpp"
 #include "ara/planning/landing.hpp"
 #include "ara/world/builders.hpp"
-#include "jump_bench.hpp"
+#include "ara/sim/scene.hpp"
 #include "robot_fixture.hpp"
 
 using namespace ara;
@@ -50,7 +50,7 @@ TEST(Landing, EveryRejectionHasItsReasonAndTheFirstReachableIsChosen) {
   const world::Member target = world::plate("target", Eigen::Translation3d(0.45, 0, 0) * Eigen::Isometry3d::Identity(), 0.4, 0.6, 0.01);
   // A block standing on the target plate where the third candidate would put the foot.
   const world::Member block = world::plate("block", blocked_pose * Eigen::Translation3d(0, 0, 0.05), 0.08, 0.08, 0.04);
-  const planning::CollisionChecker checker(robot(), {bench::mesh_of(floor), bench::mesh_of(target), bench::mesh_of(block)});
+  const planning::CollisionChecker checker(robot(), {sim::mesh_of(floor), sim::mesh_of(target), sim::mesh_of(block)});
   const std::vector<planning::LandingCandidate> candidates = {
       {Eigen::Isometry3d(Eigen::Translation3d(2.0, 0, 0)), "target"},  // 2 m away: the arm is 0.83 m long
       {j2_pose, "target"},
@@ -81,7 +81,7 @@ TEST(Landing, EveryRejectionHasItsReasonAndTheFirstReachableIsChosen) {
 
 TEST(Landing, NoneReachableIsReportedWithEveryReason) {
   const world::Member floor = world::plate("floor", Eigen::Isometry3d::Identity(), 0.4, 0.4, 0.012);
-  const planning::CollisionChecker checker(robot(), {bench::mesh_of(floor)});
+  const planning::CollisionChecker checker(robot(), {sim::mesh_of(floor)});
   const std::vector<planning::LandingCandidate> candidates = {{Eigen::Isometry3d(Eigen::Translation3d(2.0, 0, 0)), "a"},
                                                               {Eigen::Isometry3d(Eigen::Translation3d(0, 0, -1.5)), "b"}};
   const planning::LandingChoice c = planning::plan_landing(robot(), checker, conv(), candidates, {"floor", ""}, {}, 1);

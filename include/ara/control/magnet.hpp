@@ -14,10 +14,13 @@
 namespace ara::control {
 
 enum class MagnetSide : int { left = 0, right = 1 };
-enum class MagnetMode { untouched, touched };
+/// untouched: the 1 mm gap of the mobile mode; touched: 0 mm, pressed on the steel; released: lifted
+/// to released_gap_m and held there with the readings ignored (a swinging foot sees no steel).
+enum class MagnetMode { untouched, touched, released };
 /// Controller status: moving (on the way or out of the band), untouched (settled at the gap set
-/// point), touched (contact confirmed and held), fault (holding, see fault()).
-enum class MagnetStatus : int { moving = 0, untouched = 1, touched = 2, fault = 3 };
+/// point), touched (contact confirmed and held), fault (holding, see fault()), released (lifted
+/// and held).
+enum class MagnetStatus : int { moving = 0, untouched = 1, touched = 2, fault = 3, released = 4 };
 enum class MagnetFault { none, sensor_stuck, sensor_out_of_range, sensor_disagree, motor_stalled };
 /// Which side a fault was found on; a disagreement between the sensors is `both`.
 enum class MagnetFaultSide { none, left, right, both };
@@ -100,6 +103,9 @@ class MagnetArrayPlant {
   void set_sensor_fault(MagnetSide s, MagnetSensorFault fault, double bias_m = 0.0);
   /// Disturbance: scales the magnetic force of both halves (e.g. 1.3 for thicker steel).
   void set_magnet_force_scale(double scale) { force_scale_ = scale; }
+  /// The foot's sole is this far from the steel under that side's sensor (m, >= 0; infinity: no
+  /// steel): the sensor reads gap + distance, and the magnets pull on the bar across both.
+  void set_steel_distance(MagnetSide s, double distance_m) { side(s).steel = distance_m; }
 
   /// F(g) of one half for these parameters (N).
   static double magnet_force(const MagnetPlantParams& params, double gap_m);
@@ -114,6 +120,7 @@ class MagnetArrayPlant {
     double bias = 0.0;
     double last_reading = 0.0;
     bool have_reading = false;
+    double steel = 0.0;     // m, from the sole to the steel under this side
   };
   Side& side(MagnetSide s) { return sides_[static_cast<int>(s)]; }
   const Side& side(MagnetSide s) const { return sides_[static_cast<int>(s)]; }
@@ -134,6 +141,7 @@ class MagnetArrayPlant {
 struct MagnetControlParams {
   double period_s = 1.0e-3;               // s, update() is called at this rate
   double untouched_gap_m = 1.0e-3;        // m, the untouched-mode gap
+  double released_gap_m = 6.0e-3;         // m, where a released array is lifted to (config/robot.yaml magnets)
   double pwm_limit = 255.0;               // PWM counts, limit of each side's command
   // One per side on its own gap: kp PWM/mm, ki PWM/(mm s). (The public firmware: 40, 10, 0, one sensor.)
   PidGains side_pid{.kp = 300.0, .ki = 600.0, .output_min = -255.0, .output_max = 255.0};
@@ -193,7 +201,7 @@ class MagnetArrayController {
   static constexpr int kMaxStallSamples = 100;
 
  private:
-  enum class Phase { track, descend, touched };
+  enum class Phase { track, descend, touched, released };
   static constexpr int kStallAverage = 8;  // readings averaged for the stall check's gap
   struct Side {
     Pid pid;

@@ -18,6 +18,7 @@ struct Joint {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in the joint's frame
   double lower = 0.0, upper = 0.0;                           // rad
   double velocity = 0.0;                                     // rad/s
+  double effort = 0.0;                                       // N m, the URDF's limit
   int robot_index = 0;  // which of the robot's joints j1..j6 this is (the reversed chain runs 6..1)
 };
 

@@ -20,11 +20,6 @@ struct PerceptionScene {
   std::vector<std::string> landing_members;  // members a correct landing lies on (empty for none)
 };
 
-/// The camera mount of config/robot.yaml (T_base_camera); throws InputError when the file is bad.
-Eigen::Isometry3d load_camera_mount(const std::string& robot_yaml);
-/// The same from the file's text; `source` names it in errors.
-Eigen::Isometry3d parse_camera_mount(const std::string& yaml, const std::string& source);
-
 /// At least 40 scenes over the kinds above, sizes and placements drawn from `seed`. The expected
 /// answers assume the camera mount of config/robot.yaml and the pass-through range 0.5-0.72 m.
 std::vector<PerceptionScene> perception_scenes(std::uint64_t seed);

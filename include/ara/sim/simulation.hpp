@@ -1,0 +1,116 @@
+#pragma once
+// The ARA robot in MuJoCo on a steel world, behind the hal: the arm's position servos, the wheels'
+// velocity servos, each magnet array as its lead-screw plant and the distance controller that the
+// microcontroller runs (control::MagnetArrayController, unchanged) with the adhesion force from our
+// force-gap curve applied where steel is under the array, the IMU, encoders, the RGB-D camera
+// rendered by our Embree camera at the simulated pose, a fall detector and fault injection.
+// MuJoCo stays inside this module's sources: nothing here includes it.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "ara/core/robot_facts.hpp"
+#include "ara/hal/hal.hpp"
+#include "ara/kinematics/robot_model.hpp"
+#include "ara/sim/mjcf.hpp"
+#include "ara/world/rgbd_camera.hpp"
+#include "ara/world/world.hpp"
+
+namespace ara::sim {
+
+/// Sensor noise and the simulation's own settings (ours; docs/simulation.md).
+struct SimParams {
+  PhysicsParams physics;
+  control::MagnetPlantParams magnet_plant;      // the arrays' lead screws and sensors (force from RobotFacts)
+  control::MagnetControlParams magnet_control;  // the microcontroller's distance control
+  double gyro_noise_rad_s = 0.002;   // rad/s, white, per sample
+  double gyro_bias_rad_s = 0.003;    // rad/s, constant per axis (signs from the seed)
+  double accel_noise_m_s2 = 0.02;    // m/s^2
+  double accel_bias_m_s2 = 0.05;     // m/s^2
+  double joint_encoder_resolution_rad = 2 * 3.141592653589793 / 16384;  // 14-bit absolute encoders
+  double magnet_ray_range_m = 0.03;  // m, beyond this below the array there is no steel for it
+  int magnet_samples = 3;            // per side of the array face: samples^2 points carry its pull
+  double fall_speed_m_s = 0.6;       // m/s, a foot this fast is falling (the arm moves a foot at <= 0.4 m/s)
+  double airborne_s = 0.2;           // s, no wheel or pad on steel this long: falling
+  std::optional<world::CameraModel> camera;  // none: capture() throws
+  void validate() const;
+};
+
+/// A fault to inject, from `at_s` on (simulated time).
+enum class FaultKind { magnet_weak, magnet_fail, wheel_slip, sensor_stuck, joint_lag };
+const char* to_string(FaultKind kind);
+struct Fault {
+  FaultKind kind = FaultKind::magnet_weak;
+  hal::Foot foot = hal::Foot::a;
+  control::MagnetSide side = control::MagnetSide::left;  // sensor_stuck
+  int joint = 0;              // joint_lag: 0..5
+  double value = 0.5;         // magnet_weak: force scale; wheel_slip: friction scale; joint_lag: time constant (s)
+  double at_s = 0.0;
+};
+/// "kind[:foot|:joint][:value][@time]", e.g. magnet_weak:a:0.3@2, magnet_fail:b, wheel_slip:a:0.1,
+/// sensor_stuck:b:left@1, joint_lag:j3:0.3. Throws InputError naming the text.
+Fault parse_fault(const std::string& text);
+
+struct FallReport {
+  bool fell = false;
+  double time_s = 0.0;
+  std::string cause;
+};
+
+/// What one foot touches and how hard the magnets pull it (truth, for tests and reports).
+struct FootState {
+  Eigen::Isometry3d T_world_foot = Eigen::Isometry3d::Identity();
+  double adhesion_n = 0.0;       // N, the magnets' pull on the foot now
+  double contact_normal_n = 0.0; // N, normal force of the steel on its wheels and pads
+  double steel_under = 0.0;      // fraction of the array's sample points with steel within range
+  bool on_steel = false;         // a wheel or pad touches steel
+};
+
+class Simulation {
+ public:
+  Simulation(const world::World& world, const kinematics::RobotModel& robot, const core::RobotFacts& facts,
+             const InitialPose& start, const SimParams& params, std::uint64_t seed,
+             control::MagnetMode mode_a = control::MagnetMode::untouched, control::MagnetMode mode_b = control::MagnetMode::untouched);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// The robot's body for controllers and the mission.
+  hal::Robot robot();
+  /// One physics step (a no-op after a fall).
+  void step();
+  /// Steps until `duration_s` more has passed or the robot fell; returns false on a fall.
+  bool run_for(double duration_s);
+  void inject(const Fault& fault);
+
+  double time_s() const;
+  const FallReport& fall() const;
+  FootState foot(hal::Foot foot) const;
+  kinematics::JointVector joint_angles_true() const;
+  /// What the arm's servos track now (after a joint's lag, if one is injected).
+  kinematics::JointVector joint_reference() const;
+  /// The arm's joint torques commanded this step (N m, within the URDF's effort limits).
+  kinematics::JointVector joint_torques() const;
+  /// Kinetic and potential energy (J) of the whole robot.
+  double kinetic_energy_j() const;
+  double potential_energy_j() const;
+  /// The magnet array's true gaps (m, left and right) of that foot's plant.
+  std::pair<double, double> array_gaps(hal::Foot foot) const;
+  /// The generated MJCF (for `ara sim --mjcf` and debugging).
+  const std::string& mjcf() const;
+  /// Number of steel boxes and of MuJoCo geoms in the model.
+  int steel_box_count() const;
+  /// Total mass of the robot in the model (kg).
+  double total_mass_kg() const;
+  double timestep_s() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ara::sim

@@ -1,0 +1,3 @@
+ara_module(hal
+  SOURCES hal.cpp
+  PUBLIC_DEPS ara::core ara::kinematics ara::control)

@@ -1,0 +1,198 @@
+// The simulated robot against answers known by construction: steel boxes that cover a face minus
+// its holes, the model's mass, parked and cantilevered on a vertical wall (holds, and falls when
+// the magnets let go), driving straight (encoders against the true travel), the paper's jump
+// through the hal (tracking and landing against FK), faults, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "ara/core/error.hpp"
+#include "ara/core/robot_facts.hpp"
+#include "ara/sim/scenarios.hpp"
+#include "ara/world/builders.hpp"
+
+namespace ara {
+namespace {
+
+const std::string kSource = ARA_SOURCE_DIR;
+
+const kinematics::RobotModel& robot() {
+  static const kinematics::RobotModel m = kinematics::load_robot_model(kSource + "/models/ara.urdf");
+  return m;
+}
+const core::RobotFacts& facts() {
+  static const core::RobotFacts f = core::load_robot_facts(kSource + "/config/robot.yaml");
+  return f;
+}
+const world::World& two_slabs() {
+  static const world::World w = world::load_world(kSource + "/worlds/two_slabs.yaml");
+  return w;
+}
+
+sim::ScenarioResult run(sim::Scenario s, double switch_at = -1, double duration = 0, const world::World& w = two_slabs()) {
+  sim::ScenarioOptions o;
+  o.scenario = s;
+  o.switch_at_s = switch_at;
+  o.duration_s = duration;
+  return sim::run_scenario(w, robot(), facts(), o);
+}
+
+TEST(SteelBoxes, CoverTheFaceMinusItsHoles) {
+  core::Region face;
+  face.outline = {{-0.3, -0.2}, {0.3, -0.2}, {0.3, 0.2}, {-0.3, 0.2}};
+  face.holes = {{{-0.1, -0.05}, {0.05, -0.05}, {0.05, 0.08}, {-0.1, 0.08}}};
+  world::Member m;
+  m.name = "plate";
+  m.face = face;
+  m.thickness = 0.012;
+  m.pose = Eigen::Translation3d(1, 2, 3) * Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ());
+  const auto boxes = sim::steel_boxes(m);
+  double area = 0;
+  for (const auto& b : boxes) {
+    area += 4 * b.half_size.x() * b.half_size.y();
+    EXPECT_NEAR(b.half_size.z(), 0.006, 1e-12);
+    const Eigen::Vector3d c = m.pose.inverse() * b.pose.translation();
+    EXPECT_TRUE(face.contains(c.head<2>())) << c.transpose();
+    EXPECT_NEAR(c.z(), -0.006, 1e-12);
+  }
+  EXPECT_NEAR(area, face.area(), 1e-9);  // rectilinear: exact
+  EXPECT_LE(boxes.size(), 4u);           // a frame around one hole merges into four boxes
+}
+
+TEST(SteelBoxes, BoltHolesAreLeftOpen) {
+  const world::World girder = world::load_world(kSource + "/worlds/girder.yaml");
+  const int i = girder.member_index("lower_plate");
+  ASSERT_GE(i, 0);
+  const world::Member& plate = girder.members[i];
+  double area = 0;
+  for (const auto& b : sim::steel_boxes(plate)) area += 4 * b.half_size.x() * b.half_size.y();
+  EXPECT_NEAR(area, plate.face.area(), 0.02 * plate.face.area());
+  EXPECT_LT(area, 0.6 * 0.45 - 5 * 0.0004);  // six 24 mm holes are open (0.00045 m^2 each)
+}
+
+TEST(Simulation, TheModelWeighsWhatTheFactsSay) {
+  sim::InitialPose start;
+  sim::Simulation s(two_slabs(), robot(), facts(), start, {}, 1);
+  EXPECT_NEAR(s.total_mass_kg(), facts().total_mass_kg(), 1e-9);
+  EXPECT_GT(s.steel_box_count(), 1);
+}
+
+TEST(ParkWall, BothArraysUntouchedHoldFor60Seconds) {
+  const sim::ScenarioResult r = run(sim::Scenario::park_wall);
+  EXPECT_EQ(r.outcome, "held") << r.reason;
+  EXPECT_FALSE(r.fall.fell) << r.fall.cause;
+  EXPECT_LT(r.max_displacement_mm[0], 1.0);
+  EXPECT_LT(r.max_displacement_mm[1], 1.0);
+  EXPECT_NEAR(r.sim_time_s, 61.0, 0.01);
+}
+
+TEST(ParkWall, ReleasedArraysFallWithinHalfASecond) {
+  const sim::ScenarioResult r = run(sim::Scenario::park_wall, 0.5, 3.0);
+  ASSERT_TRUE(r.fall.fell);
+  const double released = 1.0 + 0.5;  // settling, then the command
+  EXPECT_GT(r.fall.time_s, released);
+  EXPECT_LT(r.fall.time_s - released, 0.5) << r.fall.cause;
+}
+
+TEST(Cantilever, OneTouchedFootHoldsTheRobot) {
+  const sim::ScenarioResult r = run(sim::Scenario::cantilever);
+  EXPECT_EQ(r.outcome, "held") << r.reason;
+  EXPECT_LT(r.max_displacement_mm[0], 1.0);
+  EXPECT_LT(r.max_displacement_mm[1], 2.0);  // foot B hangs on the arm's servos
+}
+
+TEST(Cantilever, SetToUntouchedItFalls) {
+  const sim::ScenarioResult r = run(sim::Scenario::cantilever, 1.0, 5.0);
+  EXPECT_TRUE(r.fall.fell);
+  EXPECT_EQ(r.outcome, "fell");
+  EXPECT_GT(r.fall.time_s, 2.0);
+}
+
+TEST(Drive, EncoderOdometryMatchesTheTravelWithinTheSlip) {
+  world::World floor;
+  floor.members.push_back(world::plate("floor", Eigen::Isometry3d::Identity(), 2.0, 0.6, 0.012));
+  const sim::ScenarioResult r = run(sim::Scenario::drive, -1, 0, floor);
+  EXPECT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_NEAR(r.commanded_m, 1.0, 1e-9);
+  EXPECT_NEAR(r.travelled_m, 1.0, 0.03);
+  EXPECT_LT(r.odometry_error_mm, 10.0);  // 1 % of the travel
+}
+
+TEST(Jump, ThroughTheHalItTracksThePlanAndLandsWhereFkSays) {
+  const sim::ScenarioResult r = run(sim::Scenario::jump);
+  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_LT(r.tracking_max_rad, 0.02);
+  EXPECT_GE(r.landing_error_mm, 0);
+  EXPECT_LT(r.landing_error_mm, 5.0);
+  EXPECT_LT(r.landing_error_deg, 2.0);
+  EXPECT_LT(r.follower_error_mm, 5.0);
+  EXPECT_LT(r.follower_error_deg, 2.0);
+}
+
+TEST(Faults, AStuckSensorIsReportedAndTheRobotHolds) {
+  sim::ScenarioOptions o;
+  o.scenario = sim::Scenario::park_wall;
+  o.duration_s = 3.0;
+  o.faults = {sim::parse_fault("sensor_stuck:a:left@0.5")};
+  const sim::ScenarioResult r = sim::run_scenario(two_slabs(), robot(), facts(), o);
+  EXPECT_EQ(r.outcome, "faulted") << r.reason;
+  EXPECT_FALSE(r.fall.fell);
+  EXPECT_NE(r.reason.find("sensor_stuck"), std::string::npos) << r.reason;
+  EXPECT_LT(r.max_displacement_mm[0], 1.0);
+}
+
+TEST(Faults, AFailedMagnetOnTheWallDropsTheRobot) {
+  sim::ScenarioOptions o;
+  o.scenario = sim::Scenario::cantilever;
+  o.duration_s = 3.0;
+  o.faults = {sim::parse_fault("magnet_fail:a@0.5")};
+  const sim::ScenarioResult r = sim::run_scenario(two_slabs(), robot(), facts(), o);
+  EXPECT_TRUE(r.fall.fell);
+}
+
+TEST(Faults, BadFaultTextSaysWhatIsWrong) {
+  EXPECT_THROW(sim::parse_fault("magnet_weak"), core::InputError);
+  EXPECT_THROW(sim::parse_fault("magnet_weak:c"), core::InputError);
+  EXPECT_THROW(sim::parse_fault("magnet_weak:a:2"), core::InputError);
+  EXPECT_THROW(sim::parse_fault("sensor_stuck:a"), core::InputError);
+  EXPECT_THROW(sim::parse_fault("joint_lag:j7"), core::InputError);
+  EXPECT_THROW(sim::parse_fault("wheel_slip:a@-1"), core::InputError);
+  EXPECT_THROW(sim::parse_fault("gremlin:a"), core::InputError);
+  try {
+    sim::parse_fault("magnet_weak:a:x");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'x' is not a number"), std::string::npos) << e.what();
+  }
+  const sim::Fault f = sim::parse_fault("joint_lag:j3:0.25@1.5");
+  EXPECT_EQ(f.kind, sim::FaultKind::joint_lag);
+  EXPECT_EQ(f.joint, 2);
+  EXPECT_DOUBLE_EQ(f.value, 0.25);
+  EXPECT_DOUBLE_EQ(f.at_s, 1.5);
+}
+
+TEST(Simulation, SameSeedSameRun) {
+  const sim::ScenarioResult a = run(sim::Scenario::park_wall, 0.5, 1.5), b = run(sim::Scenario::park_wall, 0.5, 1.5);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    EXPECT_EQ(a.samples[i].displacement_a_mm, b.samples[i].displacement_a_mm);
+    EXPECT_EQ(a.samples[i].gap_b_mm, b.samples[i].gap_b_mm);
+  }
+  EXPECT_EQ(a.fall.time_s, b.fall.time_s);
+}
+
+TEST(Simulation, BadInputThrows) {
+  sim::InitialPose start;
+  start.q[0] = std::nan("");
+  EXPECT_THROW(sim::Simulation(two_slabs(), robot(), facts(), start, {}, 1), core::InputError);
+  sim::SimParams p;
+  p.physics.timestep_s = 0.0015;
+  EXPECT_THROW(sim::Simulation(two_slabs(), robot(), facts(), {}, p, 1), core::ParameterError);
+  world::World empty;
+  EXPECT_THROW(run(sim::Scenario::park_wall, -1, 1.0, empty), core::InputError);
+  EXPECT_THROW(sim::scenario_from_string("fly"), core::InputError);
+}
+
+}  // namespace
+}  // namespace ara
