@@ -1,5 +1,5 @@
 find_package(OpenMP REQUIRED)  # only to set and read its thread count in the benchmarks
-add_library(ara_bench render_bench.cpp perception_eval.cpp perception_bench.cpp ik_bench.cpp localization_eval.cpp control_bench.cpp jump_bench.cpp)
+add_library(ara_bench render_bench.cpp perception_eval.cpp perception_bench.cpp ik_bench.cpp localization_eval.cpp control_bench.cpp jump_bench.cpp sim_bench.cpp)
 add_library(ara::bench ALIAS ara_bench)
 target_include_directories(ara_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ara_bench PUBLIC ara::world ara::perception ara::kinematics ara::localization ara::control ara::planning ara::sim nlohmann_json::nlohmann_json PRIVATE ara_warnings fmt::fmt PkgConfig::PCL_SEG opencv_core opencv_imgproc OpenMP::OpenMP_CXX)

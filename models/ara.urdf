@@ -8,7 +8,7 @@
      wheel frames at the feet's sides, magnet-array frames 1 mm above each sole, and the RGB-D
      camera on a mast on foot A (config/robot.yaml's mount: 0.10 m ahead, 0.55 m up, 45 deg down).
      Joint efforts (30 N m) are ours too: the simulated jump of the paper peaks at about 20 N m
-     (ara sim --scenario jump, peak_joint_torque_nm), and 10 N m could not lift foot B. -->
+     (the jump scenario of ara sim, its peak_joint_torque_nm), and 10 N m could not lift foot B. -->
 <robot name="ara">
   <link name="base_link">
     <collision><origin xyz="0 0 0.056" rpy="0 0 0"/><geometry><box size="0.19 0.21 0.112"/></geometry></collision>

@@ -1,6 +1,7 @@
 // ara bench <what>: benchmarks, printed side by side with their baselines where one exists.
 #include <fmt/format.h>
 
+#include "ara/core/data_dir.hpp"
 #include "cli.hpp"
 #include "ara/perception/switching.hpp"
 #include "control_bench.hpp"
@@ -8,6 +9,7 @@
 #include "jump_bench.hpp"
 #include "perception_bench.hpp"
 #include "render_bench.hpp"
+#include "sim_bench.hpp"
 
 namespace ara::app {
 
@@ -50,6 +52,32 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
                              "our whole decision {:.2f} ms\n",
                              row["pixel_stride"].get<int>(), row["pixels_per_frame"].get<int>(), row["pcl_ms"].get<double>(),
                              row["ours_ms"].get<double>(), row["ratio"].get<double>(), row["ours_total_ms"].get<double>());
+      out.emit(r, human);
+    };
+  });
+
+  auto sopts = std::make_shared<bench::SimBenchOptions>();
+  auto surdf = std::make_shared<DataFile>(kRobotModel);
+  auto srobot = std::make_shared<DataFile>(kRobotFacts);
+  CLI::App* simb = bench->add_subcommand("sim", "real-time factor of the MuJoCo robot, physics alone and with the camera, one core");
+  simb->add_option("--repeats", sopts->repeats, "runs of each workload")->capture_default_str()->check(CLI::Range(1, 100));
+  simb->add_option("--camera-rate", sopts->camera_rate_hz, "frames per simulated second")->capture_default_str()->check(CLI::Range(0.1, 100.0));
+  simb->add_option("--seed", sopts->seed, "noise and planner seed")->capture_default_str();
+  add_data_option(*simb, "--urdf", *surdf, "robot model");
+  add_data_option(*simb, "--robot", *srobot, "robot facts");
+  simb->callback([sopts, surdf, srobot, &out, &run] {
+    run = [sopts, surdf, srobot, &out] {
+      sopts->urdf = surdf->path();
+      sopts->robot_yaml = srobot->path();
+      sopts->two_slabs = core::data_path("worlds/two_slabs.yaml");
+      const nlohmann::json r = bench::bench_sim(*sopts);
+      std::string human = fmt::format("sim, {} runs each, timestep {} s, camera at {} Hz, one thread, {}; median real-time factors:\n",
+                                      r["repeats"].get<int>(), r["timestep_s"].get<double>(), r["camera_rate_hz"].get<double>(),
+                                      r["cpu"].get<std::string>());
+      for (const auto& w : r["workloads"])
+        human += fmt::format("  {} ({}, {:.1f} s simulated): physics {:.1f}x, with the camera {:.1f}x ({} frames)\n", w["name"].get<std::string>(),
+                             w["outcome"].get<std::string>(), w["sim_time_s"].get<double>(), w["physics_rtf"].get<double>(),
+                             w["camera_rtf"].get<double>(), w["frames"].get<int>());
       out.emit(r, human);
     };
   });

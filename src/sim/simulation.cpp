@@ -557,7 +557,7 @@ struct Simulation::Impl {
 
   bool arm_moving() const {
     if (!trajectory.t.empty() && d->time - trajectory_start < trajectory.t.back()) return true;
-    return (q_lagged - joints_true()).cwiseAbs().maxCoeff() > 0.01;
+    return (q_ref - joints_true()).cwiseAbs().maxCoeff() > 0.01;
   }
 
   kinematics::JointVector joints_true() const {
@@ -617,7 +617,7 @@ void Simulation::inject(const Fault& fault) { impl_->pending.push_back(fault); }
 double Simulation::time_s() const { return impl_->d->time; }
 const FallReport& Simulation::fall() const { return impl_->fall; }
 kinematics::JointVector Simulation::joint_angles_true() const { return impl_->joints_true(); }
-kinematics::JointVector Simulation::joint_reference() const { return impl_->q_lagged; }
+kinematics::JointVector Simulation::joint_reference() const { return impl_->q_ref; }
 kinematics::JointVector Simulation::joint_torques() const {
   kinematics::JointVector tau;
   for (int i = 0; i < 6; ++i) tau[i] = impl_->d->ctrl[impl_->arm_act[i]];

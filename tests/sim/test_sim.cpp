@@ -7,8 +7,11 @@
 #include <cmath>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "ara/core/error.hpp"
 #include "ara/core/robot_facts.hpp"
+#include "ara/planning/jump_executor.hpp"
 #include "ara/sim/scenarios.hpp"
 #include "ara/world/builders.hpp"
 
@@ -149,6 +152,94 @@ TEST(Faults, AFailedMagnetOnTheWallDropsTheRobot) {
   o.faults = {sim::parse_fault("magnet_fail:a@0.5")};
   const sim::ScenarioResult r = sim::run_scenario(two_slabs(), robot(), facts(), o);
   EXPECT_TRUE(r.fall.fell);
+}
+
+TEST(ParkWall, HalfStrengthMagnetsHoldAndThirtyPercentSlide) {
+  // Sliding starts where friction of the wheels on steel, mu * total pull, falls below the weight:
+  // 0.7 * 2 * 100 N * 0.5 = 70 N holds the 5.25 kg robot (51.5 N); 0.7 * 2 * 100 N * 0.3 = 42 N does not.
+  for (double scale : {0.5, 0.3}) {
+    sim::ScenarioOptions o;
+    o.scenario = sim::Scenario::park_wall;
+    o.duration_s = 3.0;
+    o.faults = {sim::parse_fault(fmt::format("magnet_weak:a:{}@0.2", scale)), sim::parse_fault(fmt::format("magnet_weak:b:{}@0.2", scale))};
+    const sim::ScenarioResult r = sim::run_scenario(two_slabs(), robot(), facts(), o);
+    EXPECT_EQ(r.fall.fell, scale < 0.4) << scale << ": " << r.fall.cause;
+    if (!r.fall.fell) {
+      EXPECT_LT(r.max_displacement_mm[0], 1.0);
+    }
+  }
+}
+
+TEST(Faults, SlippingWheelsFoolTheEncoders) {
+  world::World floor;
+  floor.members.push_back(world::plate("floor", Eigen::Isometry3d::Identity(), 2.0, 0.6, 0.012));
+  sim::ScenarioOptions o;
+  o.scenario = sim::Scenario::drive;
+  o.drive_distance_m = 0.5;
+  o.faults = {sim::parse_fault("wheel_slip:a:0"), sim::parse_fault("wheel_slip:b:0")};  // no traction: rolling on level steel needs almost none
+  const sim::ScenarioResult r = sim::run_scenario(floor, robot(), facts(), o);
+  EXPECT_FALSE(r.fall.fell);
+  EXPECT_GT(r.odometry_m, 0.45);          // the wheels turned
+  EXPECT_GT(r.odometry_error_mm, 50.0);   // but the robot did not go as far
+}
+
+TEST(Faults, ALaggingJointShowsAsTrackingError) {
+  sim::ScenarioOptions o;
+  o.scenario = sim::Scenario::jump;
+  o.faults = {sim::parse_fault("joint_lag:j2:0.4")};
+  const sim::ScenarioResult r = sim::run_scenario(two_slabs(), robot(), facts(), o);
+  EXPECT_GT(r.tracking_max_rad, 0.05) << r.outcome << " " << r.reason;
+}
+
+TEST(Sensors, TheHalReadsTheSimulatedRobot) {
+  sim::SimParams p;
+  world::CameraModel camera;
+  camera.noise.enabled = false;
+  p.camera = camera;
+  sim::InitialPose start;
+  start.T_world_foot_a = Eigen::Translation3d(0.45, 0, 0) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+  planning::JumpExecutionParams jp;
+  start.q = jp.convenient;
+  sim::Simulation s(two_slabs(), robot(), facts(), start, p, 3, control::MagnetMode::touched, control::MagnetMode::released);
+  ASSERT_TRUE(s.run_for(1.0)) << s.fall().cause;
+  const hal::Robot body = s.robot();
+  EXPECT_NEAR(body.clock->now_s(), 1.0, 1e-9);
+  // At rest on a level floor: the accelerometer reads +g along the sole's normal, the gyro its bias.
+  const hal::ImuSample imu = body.imu->read();
+  EXPECT_NEAR(imu.acceleration.z(), 9.81, 0.15);
+  EXPECT_NEAR(imu.acceleration.head<2>().norm(), 0.0, 0.2);
+  EXPECT_LT(imu.angular_rate.norm(), 0.02);
+  const Eigen::Quaterniond expected(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  EXPECT_LT(imu.orientation.angularDistance(expected), 0.01);
+  // Joint encoders: the true angles to their resolution; the reference is held.
+  const kinematics::JointVector q = body.arm->joint_angles();
+  EXPECT_LT((q - s.joint_angles_true()).cwiseAbs().maxCoeff(), 0.5 * p.joint_encoder_resolution_rad + 1e-12);
+  EXPECT_LT((q - jp.convenient).cwiseAbs().maxCoeff(), 0.005);
+  EXPECT_FALSE(body.arm->moving());
+  // The wheels stood still; the arrays report what they hold.
+  const hal::WheelTicks t = body.drive->ticks(hal::Foot::a);
+  EXPECT_LE(std::abs(t.left) + std::abs(t.right), 4);
+  EXPECT_EQ(body.magnets->read(hal::Foot::a).status, control::MagnetStatus::touched);
+  EXPECT_EQ(body.magnets->read(hal::Foot::b).status, control::MagnetStatus::released);
+  EXPECT_NEAR(body.magnets->read(hal::Foot::a).gaps.gap_left_m, 0.0, 1e-4);
+  // The camera renders exactly the view from the simulated pose of foot A.
+  const hal::DepthFrame frame = body.camera->capture();
+  const world::RgbdCamera reference(two_slabs(), camera);
+  const world::RgbdFrame truth = reference.render(s.foot(hal::Foot::a).T_world_foot * facts().T_base_camera, 1);
+  ASSERT_EQ(frame.cloud.points.size(), truth.cloud.points.size());
+  int valid = 0;
+  for (std::size_t i = 0; i < truth.cloud.points.size(); ++i) {
+    const Eigen::Vector3f& a = frame.cloud.points[i];
+    const Eigen::Vector3f& b = truth.cloud.points[i];
+    if (std::isnan(b.x())) {
+      EXPECT_TRUE(std::isnan(a.x()));
+      continue;
+    }
+    ++valid;
+    EXPECT_LT((a - b).norm(), 1e-6f);
+  }
+  EXPECT_GT(valid, 10000);
+  EXPECT_TRUE(frame.T_base_camera.isApprox(facts().T_base_camera));
 }
 
 TEST(Faults, BadFaultTextSaysWhatIsWrong) {

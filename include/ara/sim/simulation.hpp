@@ -91,7 +91,7 @@ class Simulation {
   const FallReport& fall() const;
   FootState foot(hal::Foot foot) const;
   kinematics::JointVector joint_angles_true() const;
-  /// What the arm's servos track now (after a joint's lag, if one is injected).
+  /// The arm's commanded reference now (a lagging joint's servo trails it).
   kinematics::JointVector joint_reference() const;
   /// The arm's joint torques commanded this step (N m, within the URDF's effort limits).
   kinematics::JointVector joint_torques() const;
