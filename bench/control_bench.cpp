@@ -5,6 +5,8 @@
 
 #include "ara/control/magnet.hpp"
 #include "ara/control/mobile.hpp"
+#include "ara/sim/drive_plant.hpp"
+#include "ara/sim/magnet_plant.hpp"
 
 namespace ara::bench {
 
@@ -12,7 +14,7 @@ nlohmann::json bench_control(std::uint64_t seed) {
   nlohmann::json tracking = nlohmann::json::array();
   for (const char* name : {"straight", "arc", "s-curve", "lawnmower"})
     for (control::Tracker tr : {control::Tracker::mixed_pid, control::Tracker::kanayama}) {
-      const control::TrackingResult r = control::simulate_tracking(control::make_path(name), name, tr, seed);
+      const sim::TrackingResult r = sim::simulate_tracking(control::make_path(name), name, tr, seed);
       tracking.push_back({{"path", r.path}, {"controller", r.controller}, {"rms_mm", r.rms_mm}, {"max_mm", r.max_mm},
                           {"heading_rms_deg", r.heading_rms_deg}, {"time_s", r.time_s}, {"completed", r.completed}});
     }
@@ -20,7 +22,7 @@ nlohmann::json bench_control(std::uint64_t seed) {
   const control::Path path = control::make_path("lawnmower");
   control::TrackingController controller(path, control::Tracker::mixed_pid);
   control::DriveParams drive;
-  control::DrivePlant plant(drive, {}, seed);
+  sim::DrivePlant plant(drive, {}, seed);
   control::Odometry odometry(drive, {});
   std::vector<double> ns;
   double t = 0;
@@ -37,14 +39,14 @@ nlohmann::json bench_control(std::uint64_t seed) {
   }
   std::sort(ns.begin(), ns.end());
   // The magnet array: lift-off and touch-down, and the worst fault-detection latency.
-  const control::MagnetRunResult lift = control::simulate_transition(control::MagnetMode::touched, control::MagnetMode::untouched, 1.0, seed);
-  const control::MagnetRunResult touch = control::simulate_transition(control::MagnetMode::untouched, control::MagnetMode::touched, 1.0, seed);
+  const sim::MagnetRunResult lift = sim::simulate_transition(control::MagnetMode::touched, control::MagnetMode::untouched, 1.0, seed);
+  const sim::MagnetRunResult touch = sim::simulate_transition(control::MagnetMode::untouched, control::MagnetMode::touched, 1.0, seed);
   double worst_detect = 0;
   bool all_safe = true;
   nlohmann::json faults = nlohmann::json::array();
   for (control::MagnetFault f : {control::MagnetFault::sensor_stuck, control::MagnetFault::sensor_out_of_range,
                                  control::MagnetFault::sensor_disagree, control::MagnetFault::motor_stalled}) {
-    const control::FaultRunResult r = control::simulate_fault(f, seed);
+    const sim::FaultRunResult r = sim::simulate_fault(f, seed);
     const bool right = r.detected == f;
     worst_detect = std::max(worst_detect, r.detect_ms < 0 || !right ? 1e9 : r.detect_ms);
     all_safe = all_safe && r.safe && right;

@@ -12,7 +12,7 @@ ara_test(perception SOURCES perception/test_paper_area.cpp perception/test_pipel
   DEPS ara::bench ara::world)
 ara_test(kinematics SOURCES kinematics/test_kinematics.cpp)
 ara_test(localization SOURCES localization/test_localization.cpp DEPS ara::bench ara::world)
-ara_test(control SOURCES control/test_pid.cpp control/test_mobile.cpp control/test_magnet.cpp)
+ara_test(control SOURCES control/test_pid.cpp control/test_mobile.cpp control/test_magnet.cpp DEPS ara::sim)
 ara_test(planning SOURCES planning/test_jump_sequence.cpp planning/test_collision.cpp planning/test_jump_planner.cpp planning/test_landing.cpp planning/test_jump_executor.cpp DEPS ara::world ara::bench ara::sim)
 ara_test(inspection SOURCES inspection/test_inspection.cpp)
 ara_test(sim SOURCES sim/test_sim.cpp DEPS ara::world)

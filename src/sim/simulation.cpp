@@ -184,7 +184,7 @@ struct Simulation::Impl {
   int gyro_adr = 0, accel_adr = 0, quat_adr = 0;
   int steel_boxes = 0;
 
-  std::array<control::MagnetArrayPlant, 2> plants;
+  std::array<MagnetArrayPlant, 2> plants;
   std::array<control::MagnetArrayController, 2> controllers;
   std::array<control::MagnetMeasurement, 2> last_gaps{};
   std::array<double, 2> force_scale{1.0, 1.0};
@@ -224,8 +224,8 @@ struct Simulation::Impl {
         robot(r),
         seed(s),
         rng(core::mix64(s ^ 0x51d0a11ce5ULL)),
-        plants{control::MagnetArrayPlant(plant_params(f, params), core::mix64(s + 1)),
-               control::MagnetArrayPlant(plant_params(f, params), core::mix64(s + 2))},
+        plants{MagnetArrayPlant(plant_params(f, params), core::mix64(s + 1)),
+               MagnetArrayPlant(plant_params(f, params), core::mix64(s + 2))},
         controllers{control::MagnetArrayController(control_params(f, params)),
                     control::MagnetArrayController(control_params(f, params))} {
     p.validate();
@@ -258,8 +258,8 @@ struct Simulation::Impl {
     if (m) mj_deleteModel(m);
   }
 
-  static control::MagnetPlantParams plant_params(const core::RobotFacts& f, const SimParams& p) {
-    control::MagnetPlantParams q = p.magnet_plant;
+  static MagnetPlantParams plant_params(const core::RobotFacts& f, const SimParams& p) {
+    MagnetPlantParams q = p.magnet_plant;
     q.magnet_force_contact_n = f.magnets.force_contact_n;
     q.magnet_gap_scale_m = f.magnets.gap_scale_m;
     return q;
@@ -339,7 +339,7 @@ struct Simulation::Impl {
   void update_magnets_and_pads(bool run_loops) {
     const int loops = run_loops ? static_cast<int>(std::lround(m->opt.timestep / kControlPeriod)) : 0;
     for (int foot = 0; foot < 2; ++foot) {
-      control::MagnetArrayPlant& plant = plants[foot];
+      MagnetArrayPlant& plant = plants[foot];
       const double half_w = facts.magnets.width / 2;
       plant.set_steel_distance(control::MagnetSide::left, steel_distance(foot, 0.0, half_w));
       plant.set_steel_distance(control::MagnetSide::right, steel_distance(foot, 0.0, -half_w));
@@ -400,7 +400,7 @@ struct Simulation::Impl {
           for (int side = 0; side < 2; ++side) m->geom_friction[3 * wheel_geom[foot][side]] *= it->value;
           break;
         case FaultKind::sensor_stuck:
-          plants[foot].set_sensor_fault(it->side, control::MagnetSensorFault::stuck);
+          plants[foot].set_sensor_fault(it->side, MagnetSensorFault::stuck);
           break;
         case FaultKind::joint_lag:
           lag_tau[it->joint] = it->value;

@@ -14,6 +14,7 @@
 
 #include "ara/control/magnet.hpp"
 #include "ara/core/error.hpp"
+#include "ara/sim/magnet_plant.hpp"
 
 // Every allocation in this test binary is counted, so a loop can show that it allocates nothing.
 namespace {
@@ -33,6 +34,7 @@ std::atomic<long> g_allocations{0};
 [[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace ara::control;
+using namespace ara::sim;  // the plant and the runner
 
 namespace {
 

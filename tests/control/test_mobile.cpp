@@ -6,9 +6,11 @@
 #include "ara/control/coverage.hpp"
 #include "ara/control/mobile.hpp"
 #include "ara/core/error.hpp"
+#include "ara/sim/drive_plant.hpp"
 
 using namespace ara;
 using namespace ara::control;
+using namespace ara::sim;  // the drive plant and the tracking runner
 
 TEST(Path, ArcLengthAndProjection) {
   const Path arc = make_path("arc");

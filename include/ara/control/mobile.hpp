@@ -1,10 +1,9 @@
 #pragma once
-// The mobile transformation (paper section III-C): the feet's wheels as a differential drive, its
-// sensors (wheel encoders, a gyro), odometry fusing them (an EKF), and the two tracking laws.
-#include <cstdint>
-#include <random>
+// The mobile transformation (paper section III-C): the feet's wheels as a differential drive,
+// odometry fusing its sensors (wheel encoders, a gyro) in an EKF, and the two tracking laws. The
+// simulated drive and the tracking runner are in ara/sim/drive_plant.hpp.
+#include <cmath>
 #include <string>
-#include <vector>
 
 #include <Eigen/Core>
 
@@ -18,6 +17,9 @@ struct Pose2 {
   double x = 0, y = 0, phi = 0;
 };
 
+/// An angle (rad) wrapped to [-pi, pi].
+inline double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
 /// Our choices for the wheels (stated here, the paper leaves them out).
 struct DriveParams {
   double wheel_radius = 0.025;    // m
@@ -30,28 +32,6 @@ struct DriveParams {
   double gyro_noise = 0.002;      // rad/s, white, per sample
   double gyro_bias = 0.003;       // rad/s, constant (unknown to the estimator)
   void validate() const;
-};
-
-/// The true robot and its sensors, stepped at a fixed rate; seeded.
-class DrivePlant {
- public:
-  DrivePlant(const DriveParams& params, const Pose2& start, std::uint64_t seed);
-  /// Applies wheel-speed commands (m/s at the rim) for dt; returns nothing, updates the sensors.
-  void step(double v_left_cmd, double v_right_cmd, double dt);
-  const Pose2& truth() const { return pose_; }
-  /// Encoder counts since start (left, right) and the gyro's last reading (rad/s).
-  long ticks_left() const { return ticks_l_; }
-  long ticks_right() const { return ticks_r_; }
-  double gyro() const { return gyro_; }
-
- private:
-  DriveParams p_;
-  Pose2 pose_;
-  double v_l_ = 0, v_r_ = 0;          // actual wheel rim speeds
-  double angle_l_ = 0, angle_r_ = 0;  // wheel angles (rad)
-  long ticks_l_ = 0, ticks_r_ = 0;
-  double gyro_ = 0;
-  std::mt19937_64 rng_;
 };
 
 /// EKF on (x, y, phi, gyro bias): predicts with the encoders' distance and the gyro's rate, and
@@ -110,22 +90,5 @@ class TrackingController {
   Pid distance_loop_, heading_loop_;
   std::size_t hint_ = 0;
 };
-
-struct TrackingSample {
-  double t, x, y, phi, x_est, y_est, cross_track, heading_error;
-};
-
-struct TrackingResult {
-  std::string path, controller;
-  double rms_mm = 0, max_mm = 0, heading_rms_deg = 0, time_s = 0;
-  bool completed = false;
-  double odometry_error_mm = 0;  // at the end, |estimate - truth|
-  std::vector<TrackingSample> samples;
-};
-
-/// Drives `path` with the chosen law on the plant, feedback from the odometry (noise on), and
-/// measures against the true pose: cross-track (distance to the path), heading error, time.
-TrackingResult simulate_tracking(const Path& path, const std::string& path_name, Tracker tracker, std::uint64_t seed,
-                                 const TrackingParams& params = {}, const DriveParams& drive = {});
 
 }  // namespace ara::control

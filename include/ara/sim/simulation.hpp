@@ -16,6 +16,7 @@
 #include "ara/core/robot_facts.hpp"
 #include "ara/hal/hal.hpp"
 #include "ara/kinematics/robot_model.hpp"
+#include "ara/sim/magnet_plant.hpp"
 #include "ara/sim/mjcf.hpp"
 #include "ara/world/rgbd_camera.hpp"
 #include "ara/world/world.hpp"
@@ -25,7 +26,7 @@ namespace ara::sim {
 /// Sensor noise and the simulation's own settings (ours; docs/simulation.md).
 struct SimParams {
   PhysicsParams physics;
-  control::MagnetPlantParams magnet_plant;      // the arrays' lead screws and sensors (force from RobotFacts)
+  MagnetPlantParams magnet_plant;               // the arrays' lead screws and sensors (force from RobotFacts)
   control::MagnetControlParams magnet_control;  // the microcontroller's distance control
   double gyro_noise_rad_s = 0.002;   // rad/s, white, per sample
   double gyro_bias_rad_s = 0.003;    // rad/s, constant per axis (signs from the seed)
