@@ -26,6 +26,11 @@ done
 echo "== two_slabs / jump from the floor slab to the wall slab" >&2
 "$ara" plan-jump --world worlds/two_slabs.yaml --standing-foot-pose 0.45 0 0 0 0 0 1 \
   --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --viz "$out/two_slabs_jump.png"
+# The robot in physics (MuJoCo, docs/physics.md): parked on the wall slab on both untouched arrays,
+# then the same jump executed through the hal, with its magnets, servos and contacts.
+echo "== two_slabs / in physics: parked on the wall, and the jump through the hal" >&2
+"$ara" sim --world worlds/two_slabs.yaml --scenario park-wall --duration 10 --plot "$out/sim_park_wall.png"
+"$ara" sim --world worlds/two_slabs.yaml --scenario jump --plot "$out/sim_jump.png"
 # Visual inspection with the shipped CNN (models/segnet.pt): the robot's view of the floor slab
 # segmented, and a corrosion map of every member of each world against its true corrosion.
 echo "== inspection: segmenting the robot's view, defect maps per member" >&2

@@ -3,6 +3,8 @@ ara_test(core SOURCES core/test_polygon.cpp core/test_pose.cpp core/test_config.
 ara_test(world SOURCES world/test_world_file.cpp world/test_builders.cpp world/test_corrosion.cpp world/test_camera.cpp
   DEPS opencv_aruco opencv_imgproc opencv_core)
 target_include_directories(test_world SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# The layering rules a compiler does not check (MuJoCo only in src/sim; nothing below the hal includes hal or sim).
+add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_layering.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_cli.sh $<TARGET_FILE:ara> ${PROJECT_SOURCE_DIR})
 # cmake --install into a temporary prefix: the installed ara from / with its default data, and a user
 # project built against find_package(ara).

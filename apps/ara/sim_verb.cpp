@@ -26,6 +26,7 @@ nlohmann::json scenario_json(const sim::ScenarioResult& r) {
                       {"realtime_factor", r.realtime_factor},
                       {"max_displacement_mm", {r.max_displacement_mm[0], r.max_displacement_mm[1]}},
                       {"peak_kinetic_j", r.peak_kinetic_j},
+                      {"potential_gain_j", r.potential_gain_j},
                       {"peak_contact_n", r.peak_contact_n},
                       {"peak_joint_torque_nm", std::vector<double>(r.peak_torque_nm.data(), r.peak_torque_nm.data() + 6)},
                       {"events", events}};

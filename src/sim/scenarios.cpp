@@ -70,9 +70,11 @@ struct Runner {
   Runner(Simulation& s, ScenarioResult& result, const ScenarioOptions& options) : sim(s), r(result), o(options), body(s.robot()) {
     rebase();
   }
+  double potential0 = 0.0;
   void rebase() {
     for (int f = 0; f < 2; ++f) origin[f] = sim.foot(static_cast<Foot>(f)).T_world_foot.translation();
     r.max_displacement_mm[0] = r.max_displacement_mm[1] = 0.0;
+    potential0 = sim.potential_energy_j();
   }
   void event(const std::string& what) { r.events.push_back({sim.time_s(), what}); }
   double tracking_error() const { return (sim.joint_reference() - sim.joint_angles_true()).cwiseAbs().maxCoeff(); }
@@ -85,6 +87,7 @@ struct Runner {
     r.max_displacement_mm[0] = std::max(r.max_displacement_mm[0], da);
     r.max_displacement_mm[1] = std::max(r.max_displacement_mm[1], db);
     r.peak_kinetic_j = std::max(r.peak_kinetic_j, sim.kinetic_energy_j());
+    r.potential_gain_j = sim.potential_energy_j() - potential0;
     r.peak_contact_n = std::max({r.peak_contact_n, a.contact_normal_n, b.contact_normal_n});
     r.peak_torque_nm = r.peak_torque_nm.cwiseMax(sim.joint_torques().cwiseAbs());
     if (tracking) {
@@ -359,6 +362,7 @@ ScenarioResult run_scenario(const world::World& world, const kinematics::RobotMo
   };
   run.event(fmt::format("planned: landing on candidate {} on '{}'", plan.landed, candidates[plan.landed].surface));
   bool ok = run.run(settle);
+  run.rebase();
   const kinematics::JointVector q_land = segment("approach").q.back();
   r.min_standing_adhesion_n = 1e9;
   ok = ok && run.magnet(Foot::a, MagnetMode::touched) && run.magnet(Foot::b, MagnetMode::released);

@@ -100,6 +100,21 @@ expect localize-bad-intrinsics 2 "fx" -- "$ara" localize "$tmp/f.png" --intrinsi
 expect localize-no-image 2 "unreadable" -- "$ara" localize "$tmp/none.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
 expect localize-bad-map 2 "missing required key 'pose'" -- "$ara" localize "$tmp/f.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$src/worlds/girder.yaml" --extrinsics $ex
 
+# ara sim: the MuJoCo robot. Parked on the wall slab it holds; released it falls; the drive fits the
+# floor slab (0.8 m: 0.18 m of room); bad faults and scenarios are errors that name them.
+"$ara" --json sim --world "$src/worlds/two_slabs.yaml" --scenario park-wall --duration 2 >"$tmp/park.json" 2>/dev/null
+expect_jq sim-park '.outcome == "held" and .fell == false and (.max_displacement_mm | all(. < 1)) and .sim_time_s > 2.9
+  and .realtime_factor > 0 and (.events | length >= 1)' "$tmp/park.json"
+"$ara" --json sim --world "$src/worlds/two_slabs.yaml" --scenario park-wall --duration 2 --switch-at 0.2 >"$tmp/release.json" 2>/dev/null
+expect_jq sim-release '.outcome == "fell" and .fell and .fall.time_s > 1.2 and .fall.time_s < 1.7 and (.fall.cause | length > 0)' "$tmp/release.json"
+"$ara" --json sim --world "$src/worlds/two_slabs.yaml" --scenario drive >"$tmp/drive.json" 2>/dev/null
+expect_jq sim-drive '.outcome == "completed" and (.drive.commanded_m - 0.18 | fabs) < 0.01 and .drive.odometry_error_mm < 5' "$tmp/drive.json"
+expect sim-fault-bad 2 "is not a foot" -- "$ara" sim --world "$src/worlds/two_slabs.yaml" --fault magnet_weak:c
+expect sim-scenario-bad 2 "unknown scenario 'fly'" -- "$ara" sim --world "$src/worlds/two_slabs.yaml" --scenario fly
+expect sim-mjcf 0 "held" -- "$ara" sim --world "$src/worlds/two_slabs.yaml" --duration 0.5 --mjcf "$tmp/ara.xml"
+expect sim-mjcf-content 0 '<freejoint name="root"/>' -- cat "$tmp/ara.xml"
+expect bench-sim 0 '"physics_rtf"' -- "$ara" --json bench sim --repeats 1
+
 # ara control track / bench control.
 expect track 0 '"rms_mm":' -- "$ara" --json control track --path arc --controller kanayama --plot "$tmp/t.png"
 [ -s "$tmp/t.png" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL track wrote no --plot"; }

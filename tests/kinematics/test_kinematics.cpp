@@ -70,6 +70,7 @@ TEST(RobotModel, LoadsTheArmFromTheUrdf) {
   EXPECT_NEAR(m.a_to_b.joints()[0].lower, -1.4584, 1e-12);
   EXPECT_NEAR(m.a_to_b.joints()[3].upper, 0.849646, 1e-12);
   EXPECT_NEAR(m.a_to_b.joints()[5].velocity, 0.5, 1e-12);
+  for (const auto& j : m.a_to_b.joints()) EXPECT_NEAR(j.effort, 30.0, 1e-12) << j.name;  // the simulation's servo limit
   EXPECT_EQ(m.boxes.size(), 8u);  // two feet and six links
   EXPECT_EQ(m.chain_links.front(), "base_link");
   EXPECT_EQ(m.chain_links.back(), "foot_b");
@@ -168,7 +169,7 @@ TEST(RobotModel, BadUrdfNamesTheElement) {
     EXPECT_NE(at, std::string::npos) << from;
     return s.replace(at, from.size(), to);
   };
-  std::string msg = error_of(replaced(R"(<limit lower="-2.8" upper="2.8" effort="10" velocity="0.5"/>)", ""));
+  std::string msg = error_of(replaced(R"(<limit lower="-2.8" upper="2.8" effort="30" velocity="0.5"/>)", ""));
   EXPECT_NE(msg.find("j2"), std::string::npos) << msg;
   msg = error_of(replaced(R"(<parent link="link2"/>)", R"(<parent link="nowhere"/>)"));
   EXPECT_NE(msg.find("nowhere"), std::string::npos) << msg;

@@ -69,6 +69,7 @@ struct ScenarioResult {
   double landing_error_mm = -1, landing_error_deg = -1;    // foot B against FK of the planned landing (-1: none)
   double follower_error_mm = -1, follower_error_deg = -1;  // foot A against its planned place
   double peak_kinetic_j = 0, peak_contact_n = 0, min_standing_adhesion_n = 0;
+  double potential_gain_j = 0;                     // the robot's potential energy at the end minus after settling
   kinematics::JointVector peak_torque_nm = kinematics::JointVector::Zero();  // |joint torque|, each joint's largest
   std::vector<ScenarioEvent> events;
   std::vector<ScenarioSample> samples;
