@@ -14,7 +14,7 @@ namespace ara::sim {
 
 /// Solver and actuator choices of the physics model (ours; docs/simulation.md gives the reasons).
 struct PhysicsParams {
-  double timestep_s = 0.002;      // s, one physics step (the magnet and joint loops run at 1 kHz inside it)
+  double timestep_s = 0.004;      // s, one physics step and servo update (the magnet arrays run at 1 kHz inside it)
   int solver_iterations = 30;     // MuJoCo's Newton solver
   int noslip_iterations = 5;      // MuJoCo's no-slip post-solver: static friction without creep
   double impratio = 10.0;         // frictional-to-normal impedance ratio (elliptic cones): stiff friction
