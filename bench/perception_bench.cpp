@@ -187,8 +187,11 @@ class SingleThreaded {
 };
 }  // namespace
 
-nlohmann::json bench_perception(const PerceptionBenchOptions& o) {
-  const Eigen::Isometry3d T_base_camera = core::load_robot_facts(o.robot_yaml).T_base_camera;
+nlohmann::json bench_perception(const PerceptionBenchOptions& options) {
+  const core::RobotFacts facts = core::load_robot_facts(options.robot_yaml);
+  PerceptionBenchOptions o = options;
+  o.params.set_footprint(facts.footprint_length, facts.footprint_width);
+  const Eigen::Isometry3d T_base_camera = facts.T_base_camera;
   const auto scenes = world::perception_scenes(o.seed);
   std::vector<core::Cloud> frames;
   for (std::size_t i = 0; i < scenes.size() && static_cast<int>(frames.size()) < o.frames; i += std::max<std::size_t>(1, scenes.size() / o.frames)) {

@@ -89,13 +89,16 @@ nlohmann::json decision_json(const perception::Decision& d) {
 }
 
 std::vector<SceneOutcome> evaluate_scenes(const EvalOptions& o) {
-  const Eigen::Isometry3d T_base_camera = core::load_robot_facts(o.robot_yaml).T_base_camera;
+  const core::RobotFacts facts = core::load_robot_facts(o.robot_yaml);
+  const Eigen::Isometry3d T_base_camera = facts.T_base_camera;
+  perception::SwitchingParams params = o.params;
+  params.set_footprint(facts.footprint_length, facts.footprint_width);
   world::CameraModel noiseless = o.camera;
   noiseless.noise.enabled = false;
   noiseless.dropout = 0;
-  const double length = o.params.footing.length, width = o.params.footing.width;
+  const double length = params.footing.length, width = params.footing.width;
   std::vector<SceneOutcome> out;
-  perception::SwitchingPerception perception(o.params);
+  perception::SwitchingPerception perception(params);
   for (const world::PerceptionScene& scene : world::perception_scenes(o.seed)) {
     const world::RgbdCamera camera(scene.world, o.camera);
     const Eigen::Isometry3d T_world_camera = scene.T_world_base * T_base_camera;

@@ -7,8 +7,8 @@ perception:
   preprocess: {pass_axis: 2, pass_min: 0.45, pass_max: 1.0, voxel_leaf: 0.005, pixel_stride: 2}
   planes: {distance_threshold: 0.01, max_planes: 5, min_plane_points: 150, piece_cell: 0.01, min_piece_points: 60, seed: 1}
   boundary: {slicing: 0.02}                         # Algorithm 1: alpha_s
-  area: {n: 5, m: 3, t: 0.02, length: 0.28, width: 0.24}   # Algorithm 2 (the paper's n, m, t; the foot's footprint)
-  footing: {length: 0.28, width: 0.24, cell: 0.01, hole_close: 0.012, safety_margin: 0.01, yaw_step_deg: 15}
+  area: {n: 5, m: 3, t: 0.02}   # Algorithm 2 (the paper's n, m, t; the footprint is robot.yaml's foot_footprint)
+  footing: {cell: 0.01, hole_close: 0.012, safety_margin: 0.01, yaw_step_deg: 15}
   base_height: 0.0               # the standing surface is the base frame's z = 0 (the sole)
   height_tolerance: 0.01         # Eq. 4's "equal", with depth noise
   attitude_tolerance_deg: 5.0

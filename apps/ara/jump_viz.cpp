@@ -31,7 +31,8 @@ cv::Scalar blend(const cv::Scalar& a, const cv::Scalar& b, double s) { return a 
 }  // namespace
 
 void draw_jump(const std::string& path, const world::World& world, const Eigen::Isometry3d& T_world_base, const kinematics::RobotModel& robot,
-               const planning::JumpExecution& ex, const std::vector<planning::LandingCandidate>& candidates) {
+               const planning::JumpExecution& ex, const std::vector<planning::LandingCandidate>& candidates,
+               const Eigen::Vector2d& footprint) {
   std::vector<Polygon> polys;
   const Eigen::Vector3d light = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
   for (const auto& m : world.members) {
@@ -65,11 +66,12 @@ void draw_jump(const std::string& path, const world::World& world, const Eigen::
       }
     }
   }
-  // The candidate footprints (0.28 x 0.24 m), lifted 1 mm off their surface.
+  // The candidate footprints (robot.yaml's foot_footprint), lifted 1 mm off their surface.
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     const Eigen::Isometry3d T = T_world_base * candidates[i].pose * Eigen::Translation3d(0, 0, 0.001);
     Polygon p;
-    for (const auto& [x, y] : std::array<std::pair<double, double>, 4>{{{-0.14, -0.12}, {0.14, -0.12}, {0.14, 0.12}, {-0.14, 0.12}}})
+    const double hl = footprint.x() / 2, hw = footprint.y() / 2;
+    for (const auto& [x, y] : std::array<std::pair<double, double>, 4>{{{-hl, -hw}, {hl, -hw}, {hl, hw}, {-hl, hw}}})
       p.points.push_back(T * Eigen::Vector3d(x, y, 0));
     p.fill = static_cast<int>(i) == ex.landed ? cv::Scalar(60, 200, 60) : cv::Scalar(150, 150, 150);
     p.edge = {0, 90, 0};

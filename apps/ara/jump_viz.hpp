@@ -14,5 +14,6 @@ namespace ara::app {
 /// follower's in orange to purple), the candidate landing footprints (the one landed on green, the
 /// others grey), painter's algorithm.
 void draw_jump(const std::string& path, const world::World& world, const Eigen::Isometry3d& T_world_base, const kinematics::RobotModel& robot,
-               const planning::JumpExecution& execution, const std::vector<planning::LandingCandidate>& candidates);
+               const planning::JumpExecution& execution, const std::vector<planning::LandingCandidate>& candidates,
+               const Eigen::Vector2d& footprint);  // length, width (m)
 }  // namespace ara::app

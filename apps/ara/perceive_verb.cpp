@@ -21,7 +21,7 @@ struct PerceiveArgs {
   std::vector<double> camera;
   std::string view;
   std::vector<double> extrinsics;
-  std::string robot;
+  DataFile robot{kRobotFacts};
   std::vector<double> roi_z;
   std::string config;
   std::string camera_config;
@@ -47,9 +47,8 @@ void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   cmd->add_option("--world", a->world, "render this world instead of reading a PCD");
   add_pose_option(*cmd, "--camera", a->camera, "with --world: T_world_camera of the optical frame");
   cmd->add_option("--view", a->view, "with --world: a named view instead of --camera");
-  auto* ex = add_pose_option(*cmd, "--extrinsics", a->extrinsics, "T_base_camera of the optical frame");
-  auto* rb = cmd->add_option("--robot", a->robot, "take T_base_camera from this robot file's camera_mount (config/robot.yaml)");
-  ex->excludes(rb);
+  add_pose_option(*cmd, "--extrinsics", a->extrinsics, "T_base_camera of the optical frame (default: the robot file's camera_mount)");
+  add_data_option(*cmd, "--robot", a->robot, "robot facts: the camera mount and the foot's footprint");
   cmd->add_option("--roi-z", a->roi_z, "pass-through limits on camera z (m)")->expected(2)->type_name("MIN MAX");
   cmd->add_option("--config", a->config, "perception parameters (YAML, see config/perception.yaml)");
   cmd->add_option("--camera-config", a->camera_config, "with --world: camera model (config/camera.yaml)");
@@ -65,10 +64,9 @@ void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
         params.preprocess.pass_max = a->roi_z[1];
         params.validate();
       }
-      if (a->extrinsics.empty() && a->robot.empty())
-        throw core::InputError("perceive: give --extrinsics X Y Z QX QY QZ QW or --robot config/robot.yaml");
-      const Eigen::Isometry3d T_base_camera =
-          a->extrinsics.empty() ? core::load_robot_facts(a->robot).T_base_camera : core::pose_from_7(a->extrinsics);
+      const core::RobotFacts facts = core::load_robot_facts(a->robot.path());
+      params.set_footprint(facts.footprint_length, facts.footprint_width);
+      const Eigen::Isometry3d T_base_camera = a->extrinsics.empty() ? facts.T_base_camera : core::pose_from_7(a->extrinsics);
       core::Cloud cloud;
       if (!a->world.empty()) {
         if (!a->cloud.empty()) throw core::InputError("perceive: give a CLOUD or --world, not both");
@@ -97,7 +95,7 @@ void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   CLI::App* ep = eval->add_subcommand("perception", "ours and the paper's method over the seeded scene suite");
   ep->add_option("--seed", e->seed, "scene and noise seed")->capture_default_str();
   ep->add_option("--config", *config, "perception parameters (YAML)");
-  add_data_option(*ep, "--robot", *robot, "robot facts: the camera mount (YAML)");
+  add_data_option(*ep, "--robot", *robot, "robot facts: the camera mount and the foot's footprint (YAML)");
   ep->callback([e, config, robot, &out, &run] {
     run = [e, config, robot, &out] {
       if (!config->empty()) e->params = perception::SwitchingParams::load(*config);

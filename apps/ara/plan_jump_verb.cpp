@@ -5,6 +5,7 @@
 
 #include "ara/core/error.hpp"
 #include "ara/core/pose.hpp"
+#include "ara/core/robot_facts.hpp"
 #include "ara/planning/jump_executor.hpp"
 #include "ara/world/world.hpp"
 #include "cli.hpp"
@@ -24,7 +25,7 @@ nlohmann::json samples(const planning::TimedTrajectory& tr, double t0) {
 void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   struct Args {
     std::string world, viz;
-    DataFile urdf{kRobotModel};
+    DataFile urdf{kRobotModel}, robot{kRobotFacts};
     std::vector<double> standing, targets;
     std::uint64_t seed = 1;
   };
@@ -37,6 +38,7 @@ void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) 
       ->required()
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   add_data_option(*cmd, "--urdf", a->urdf, "robot model");
+  add_data_option(*cmd, "--robot", a->robot, "robot facts: the foot's footprint");
   cmd->add_option("--seed", a->seed, "planner seed")->capture_default_str();
   cmd->add_option("--viz", a->viz, "draw the jump (PNG)");
   cmd->callback([a, &out, &run] {
@@ -46,6 +48,10 @@ void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) 
       const world::World w = world::load_world(a->world);
       const Eigen::Isometry3d T_world_base = core::pose_from_7(a->standing);
       const kinematics::RobotModel robot = kinematics::load_robot_model(a->urdf.path());
+      const core::RobotFacts facts = core::load_robot_facts(a->robot.path());
+      planning::JumpExecutionParams jump_params;
+      jump_params.footprint_length = facts.footprint_length;
+      jump_params.footprint_width = facts.footprint_width;
       const Eigen::Isometry3d T_base_world = T_world_base.inverse();
       const std::vector<planning::Mesh> env = sim::environment_in(w, T_world_base);
       const std::string standing_surface = sim::standing_member(w, T_world_base);
@@ -57,7 +63,7 @@ void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) 
         if (c.surface.empty()) throw core::InputError(fmt::format("plan-jump: target {} is not on any member's top face", i));
         candidates.push_back(c);
       }
-      const planning::JumpExecution ex = planning::execute_jump(robot, env, standing_surface, candidates, {}, {}, a->seed);
+      const planning::JumpExecution ex = planning::execute_jump(robot, env, standing_surface, candidates, jump_params, {}, a->seed);
       const bool ok = ex.state.phase == planning::JumpPhase::done;
 
       nlohmann::json phases = nlohmann::json::array({planning::to_string(planning::JumpPhase::mobile)});
@@ -106,7 +112,7 @@ void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) 
                      {"duration_s", t_landing}}},
           {"trajectory", landing_traj},
           {"follower_trajectory", follower_traj}};
-      if (!a->viz.empty()) draw_jump(a->viz, w, T_world_base, robot, ex, candidates);
+      if (!a->viz.empty()) draw_jump(a->viz, w, T_world_base, robot, ex, candidates, {facts.footprint_length, facts.footprint_width});
       out.emit(result, ok ? fmt::format("jumped ({} -> {}, candidate {}): {} phases, landing {:.2f} rad in {:.1f} s, planned in {:.1f} ms; "
                                         "follower {:.1f} s",
                                         standing_surface, candidates[ex.landed].surface, ex.landed, ex.log.size(), plan.length_rad, t_landing,

@@ -59,6 +59,22 @@ double view_near_limit(const core::CameraIntrinsics& camera, const Eigen::Isomet
   return best;
 }
 
+namespace {
+// The footprint is a robot fact (config/robot.yaml): one place for it, and a pointer there.
+void reject_footprint(const core::YamlMap& m) {
+  for (const char* key : {"length", "width"})
+    if (m.has(key))
+      throw core::InputError(fmt::format("{}: the foot's footprint is a robot fact: set robot.foot_footprint in config/robot.yaml",
+                                         m.where(key)));
+}
+}  // namespace
+
+void SwitchingParams::set_footprint(double length, double width) {
+  area.length = footing.length = length;
+  area.width = footing.width = width;
+  validate();
+}
+
 SwitchingParams SwitchingParams::from_yaml(const core::YamlMap& map) {
   SwitchingParams p;
   if (map.has("preprocess")) {
@@ -93,14 +109,12 @@ SwitchingParams SwitchingParams::from_yaml(const core::YamlMap& map) {
     m.read("n", p.area.n);
     m.read("m", p.area.m);
     m.read("t", p.area.t);
-    m.read("length", p.area.length);
-    m.read("width", p.area.width);
+    reject_footprint(m);
     m.finish();
   }
   if (map.has("footing")) {
     const core::YamlMap m = map.map("footing");
-    m.read("length", p.footing.length);
-    m.read("width", p.footing.width);
+    reject_footprint(m);
     m.read("cell", p.footing.cell);
     m.read("hole_close", p.footing.hole_close);
     m.read("safety_margin", p.footing.safety_margin);

@@ -230,7 +230,9 @@ ScenarioResult run_scenario(const world::World& world, const kinematics::RobotMo
   const auto t0 = std::chrono::steady_clock::now();
   ScenarioResult r;
   r.scenario = to_string(o.scenario);
-  const planning::JumpExecutionParams jp;
+  planning::JumpExecutionParams jp;
+  jp.footprint_length = facts.footprint_length;
+  jp.footprint_width = facts.footprint_width;
   const double settle = 1.0;
 
   if (o.scenario == Scenario::park_wall || o.scenario == Scenario::cantilever) {

@@ -50,7 +50,10 @@ expect perceive-json-keys 0 '"paper":{"area_available"' -- "$ara" --json perceiv
 "$ara" render --world "$src/worlds/girder.yaml" --view robot_step --out "$tmp/step.pcd" 2>/dev/null
 expect perceive-pcd 0 '"mode":"inchworm"' -- "$ara" --json perceive "$tmp/step.pcd" --extrinsics $ex --roi-z 0.45 1.0
 expect perceive-roi-bad 2 "pass_min" -- "$ara" perceive "$tmp/step.pcd" --extrinsics $ex --roi-z 1.0 0.5
-expect perceive-no-extrinsics 2 "extrinsics" -- "$ara" perceive "$tmp/step.pcd"
+# Without --extrinsics the mount (and the footprint) come from the robot file, the shipped one by default.
+expect perceive-default-robot 0 '"mode":"inchworm"' -- env -C / "$ara" --json perceive "$tmp/step.pcd"
+printf 'perception:\n  footing: {length: 0.3}\n' >"$tmp/footprint.yaml"
+expect perceive-footprint-is-a-robot-fact 2 "robot.foot_footprint in config/robot.yaml" -- "$ara" perceive "$tmp/step.pcd" --config "$tmp/footprint.yaml"
 expect perceive-nan-extrinsics 2 "not finite" -- "$ara" perceive "$tmp/step.pcd" --extrinsics 0 0 nan 0 0 0 1
 printf 'not a pcd\n' > "$tmp/bad.pcd"
 expect perceive-garbage 2 "not a PCD file" -- "$ara" perceive "$tmp/bad.pcd" --extrinsics $ex

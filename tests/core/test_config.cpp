@@ -3,6 +3,7 @@
 #include "ara/core/camera.hpp"
 #include "ara/core/config.hpp"
 #include "ara/core/error.hpp"
+#include "ara/core/robot_facts.hpp"
 
 using namespace ara::core;
 
@@ -106,4 +107,27 @@ TEST(Parameters, PinholeRayAndProjectionAreInverse) {
   const Eigen::Vector2d uv = k.project(p);
   EXPECT_NEAR(uv.x(), 100.25, 1e-9);
   EXPECT_NEAR(uv.y(), 400.5, 1e-9);
+}
+
+TEST(RobotFacts, ParsesEveryGroupAndNamesWhatIsWrong) {
+  const std::string mount = "  camera_mount: {eye: [0.1, 0, 0.55], target: [0.8, 0, -0.15]}\n  foot_footprint: [0.28, 0.24]\n";
+  const ara::core::RobotFacts f = ara::core::parse_robot_facts(
+      "robot:\n" + mount + "  wheels: {radius: 0.03}\n  magnets: {force_contact_n: 150}\n  masses: {foot_kg: 2.0}\n", "r.yaml");
+  EXPECT_DOUBLE_EQ(f.wheels.radius, 0.03);
+  EXPECT_DOUBLE_EQ(f.magnet_force_n(0.0), 150.0);
+  EXPECT_DOUBLE_EQ(f.magnet_force_n(1e-3), 150.0 / 4);
+  EXPECT_DOUBLE_EQ(f.total_mass_kg(), 2 * 2.0 + 6 * 0.25 + 0.15);
+  auto error = [&](const std::string& text) {
+    try {
+      ara::core::parse_robot_facts(text, "r.yaml");
+    } catch (const ara::core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("robot:\n" + mount + "  wheels: {radius: -1}\n").find("robot.wheels.radius"), std::string::npos);
+  EXPECT_NE(error("robot:\n" + mount + "  wheels: {spokes: 3}\n").find("spokes"), std::string::npos);
+  EXPECT_NE(error("robot:\n" + mount + "  magnets: {length: 0.5}\n").find("must fit under robot.foot_body"), std::string::npos);
+  EXPECT_NE(error("robot:\n  foot_footprint: [0.28, 0.24]\n").find("camera_mount"), std::string::npos);
+  EXPECT_NE(error("robot:\n" + mount + "  masses: {foot_kg: .nan}\n").find("robot.masses.foot_kg"), std::string::npos);
 }

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ara/core/robot_facts.hpp"
 #include "ara/core/config.hpp"
 #include "ara/core/error.hpp"
 #include "ara/core/pose.hpp"
@@ -267,6 +268,37 @@ TEST(Switching, ConfigFileLoadsAndRejectsUnknownKeys) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("unknown key 'lenght'"), std::string::npos) << e.what();
   }
+  // The footprint is a robot fact: perception.yaml saying it points to robot.yaml.
+  for (const char* text : {"footing: {length: 0.3}\n", "area: {width: 0.2}\n"}) {
+    try {
+      SwitchingParams::from_yaml(core::YamlMap::parse(text, "p.yaml"));
+      FAIL() << text;
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("robot.foot_footprint in config/robot.yaml"), std::string::npos) << e.what();
+    }
+  }
+  SwitchingParams q;
+  q.set_footprint(0.3, 0.2);
+  EXPECT_DOUBLE_EQ(q.area.length, 0.3);
+  EXPECT_DOUBLE_EQ(q.footing.length, 0.3);
+  EXPECT_DOUBLE_EQ(q.area.width, 0.2);
+  EXPECT_DOUBLE_EQ(q.footing.width, 0.2);
+  EXPECT_THROW(q.set_footprint(-0.3, 0.2), core::ParameterError);
+}
+
+TEST(RobotFacts, TheShippedFileMatchesTheDefaultsEveryModuleStartsFrom) {
+  // One source: config/robot.yaml. The in-code defaults (perception, the jump executor, the drive)
+  // must agree with it, so that a library used without the file behaves as the robot does.
+  const core::RobotFacts f = core::load_robot_facts(std::string(ARA_SOURCE_DIR) + "/config/robot.yaml");
+  const SwitchingParams p;
+  EXPECT_DOUBLE_EQ(p.area.length, f.footprint_length);
+  EXPECT_DOUBLE_EQ(p.footing.width, f.footprint_width);
+  const core::RobotFacts defaults;
+  EXPECT_DOUBLE_EQ(defaults.footprint_length, f.footprint_length);
+  EXPECT_DOUBLE_EQ(defaults.wheels.radius, f.wheels.radius);
+  EXPECT_DOUBLE_EQ(defaults.magnets.force_contact_n, f.magnets.force_contact_n);
+  EXPECT_DOUBLE_EQ(defaults.masses.foot_kg, f.masses.foot_kg);
+  EXPECT_DOUBLE_EQ(f.total_mass_kg(), 5.25);
 }
 
 TEST(Switching, NoHeapGrowthOverRepeatedFrames) {

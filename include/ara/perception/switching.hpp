@@ -42,6 +42,9 @@ struct SwitchingParams {
   /// The `perception:` mapping of a perception config file's text; `source` names it in errors.
   static SwitchingParams parse(const std::string& yaml, const std::string& source);
   static SwitchingParams load(const std::string& path);
+  /// The foot's footprint (m, config/robot.yaml's foot_footprint) for Algorithm 2 and the footing
+  /// check; a robot fact, not a perception parameter, so perception.yaml has no key for it. Validates.
+  void set_footprint(double length, double width);
 };
 
 /// A placement in the base frame.
