@@ -64,7 +64,7 @@ void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) 
         candidates.push_back(c);
       }
       const planning::JumpExecution ex = planning::execute_jump(robot, env, standing_surface, candidates, jump_params, {}, a->seed);
-      const bool ok = ex.state.phase == planning::JumpPhase::done;
+      const bool ok = static_cast<bool>(ex);
 
       nlohmann::json phases = nlohmann::json::array({planning::to_string(planning::JumpPhase::mobile)});
       nlohmann::json log = nlohmann::json::array();
@@ -96,7 +96,8 @@ void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) 
       const planning::JumpPlan& plan = ex.landing.plan;
       const std::string reason = !ex.report.empty() ? ex.report : ex.state.report;
       const nlohmann::json result = {
-          {"status", ok ? "ok" : "failed"},
+          {"status", planning::to_string(ex.status)},
+          {"landing_status", planning::to_string(ex.landing.status)},
           {"reason", reason},
           {"final_phase", planning::to_string(ex.state.phase)},
           {"phases", phases},

@@ -65,8 +65,17 @@ std::vector<Mesh> in_frame(const std::vector<Mesh>& meshes, const Eigen::Isometr
   return out;
 }
 
-bool ik_reason(const std::string& r) { return r.rfind("unreachable", 0) == 0 || r.find("beyond its limit") != std::string::npos; }
 }  // namespace
+
+const char* to_string(JumpExecutionStatus status) {
+  switch (status) {
+    case JumpExecutionStatus::jumped: return "jumped";
+    case JumpExecutionStatus::not_started: return "not_started";
+    case JumpExecutionStatus::holding: return "holding";
+    case JumpExecutionStatus::fault_hold: return "fault_hold";
+  }
+  return "?";
+}
 
 JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vector<Mesh>& environment, const std::string& standing_surface,
                            const std::vector<LandingCandidate>& candidates, const JumpExecutionParams& p, const OutcomeModel& outcomes,
@@ -158,12 +167,12 @@ JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vecto
         follower_of.clear();
         ex.landing = plan_landing(robot, checker_a, p.convenient, candidates, {standing_surface, ""}, p.landing, seed + 1000 * plans++, follower,
                                   excluded);
-        if (ex.landing.ok) {
+        if (ex.landing) {
           ex.landed = ex.landing.chosen;
           ex.follower_target = follower_of.at(ex.landed).second;
           feed(JumpEvent::plan_ok, fmt::format("landing on candidate {}", ex.landed));
         } else {
-          const bool ik = std::all_of(ex.landing.outcomes.begin(), ex.landing.outcomes.end(), [](const LandingOutcome& o) { return ik_reason(o.reason); });
+          const bool ik = ex.landing.status == LandingChoiceStatus::unreachable;
           feed(ik ? JumpEvent::ik_failed : JumpEvent::plan_failed, ex.landing.reason);
         }
         break;
@@ -218,6 +227,9 @@ JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vecto
         throw std::logic_error(fmt::format("jump executor: phase {} inside the loop", to_string(s.phase)));
     }
   }
+  ex.status = s.phase == JumpPhase::done      ? JumpExecutionStatus::jumped
+              : s.phase == JumpPhase::holding ? JumpExecutionStatus::holding
+                                              : JumpExecutionStatus::fault_hold;
   return ex;
 }
 

@@ -351,7 +351,7 @@ ScenarioResult run_scenario(const world::World& world, const kinematics::RobotMo
   Simulation sim(world, robot, facts, start, with_camera(o), o.seed);
   for (const Fault& f : o.faults) sim.inject(f);
   Runner run(sim, r, o);
-  if (plan.state.phase != planning::JumpPhase::done) {
+  if (!plan) {
     r.outcome = "failed";
     r.reason = "the jump could not be planned: " + (plan.report.empty() ? plan.landing.reason : plan.report);
     finish(r, sim, t0);

@@ -130,14 +130,15 @@ expect magnet-touch 0 '"final_status":"touched"' -- "$ara" --json control magnet
 expect magnet-bad 2 "unknown magnet mode 'half'" -- "$ara" control magnet --from half --to touched
 
 # ara plan-jump: the paper's experiment, floor slab to the wall slab; an off-surface pose; unreachable.
-expect plan-jump 0 '"status":"ok"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect plan-jump 0 '"status":"jumped"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-phases 0 '"phases":\["mobile","securing_standing"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-off 2 "not on any member" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0.3 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 # Unreachable: foot B's sole at (0.8, -0.25, 0.58) on the wall puts j6 0.163 m off the wall, at
 # (0.637, -0.25, 0.58); j1 is 0.163 m above foot A's sole, at (0.45, 0, 0.163): 0.521 m apart, more
 # than the 0.500 m of links between them (0.089 + 0.085 + 0.15212 + 0.085 + 0.089). No IK reaches it.
 "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf" >"$tmp/unreachable.json" 2>/dev/null
-expect_jq plan-jump-unreachable '.status == "failed" and .landed == -1 and (.landing | length) == 1
+expect_jq plan-jump-unreachable '.status == "holding" and .landing_status == "unreachable" and .landed == -1 and (.landing | length) == 1
+  and .landing[0].status == "unreachable"
   and (.landing[0].reason | startswith("unreachable: no IK solution for the landing pose"))' "$tmp/unreachable.json"
 # Several targets: the unreachable first one is rejected with its reason, the second is landed on; the phases come from the executor.
 expect plan-jump-two 0 '"landed":1' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
@@ -154,7 +155,7 @@ if "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-
 else
   failed=$((failed + 1)); echo "FAIL plan-jump-numbers: a number is not finite or an array has the wrong size"
 fi
-expect plan-jump-reason 0 '"status":"rejected"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect plan-jump-reason 0 '"status":"unreachable"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-follower 0 '"name":"follower"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 # The follower ends in the mobile configuration, foot B's frame this time: T_footB_footA = mobile^-1 =
 # (Translation(-0.30, 0, 0) Rz(pi))^-1 = Rz(-pi) Translation(0.30, 0, 0): at (-0.30, 0, 0), quaternion (0, 0, -1, 0) up to sign.
@@ -168,11 +169,11 @@ expect plan-jump-none 0 '"final_phase":"holding"' -- "$ara" --json plan-jump --w
 # 0.28 m along y, is on the wall: y in [-0.26, 0.02]) leaves foot A's place at y = -0.42, beyond the
 # wall's edge at y = -0.3.
 "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.12 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf" >"$tmp/no_room.json" 2>/dev/null
-expect_jq plan-jump-no-room '.status == "failed" and .landed == -1
+expect_jq plan-jump-no-room '.status == "holding" and .landing_status == "no_landing" and .landing[0].status == "not_accepted" and .landed == -1
   and (.landing[0].reason | test("^the follower.s place \\(-0\\.30, -?0\\.00\\) in the landing foot.s frame is not on .wall_slab.$"))' "$tmp/no_room.json"
 # No room for the standing foot's own mobile configuration: with foot A at x = 0.05, foot B's place
 # 0.30 m behind it is at x = -0.25, off the floor slab (x in [0, 0.8]); the jump never starts.
-expect plan-jump-no-room-standing 0 "foot B's place in the mobile configuration (-0.30, 0.00) is not on 'floor_slab'" -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.05 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+expect plan-jump-no-room-standing 0 "foot B's place in the mobile configuration (-0.30, 0.00) is not on 'floor_slab'.*\"status\":\"not_started\"" -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.05 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-target-count 2 "7 numbers each" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 --urdf "$src/models/ara.urdf"
 expect plan-jump-target-off 2 "target 1 is not on any member" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --target 0.5 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-target-nan 2 "not finite" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 nan 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
@@ -223,7 +224,7 @@ expect bench-segment 0 '"threads":1' -- env -C / "$ara" --json bench segment --f
 # command line stays relative to the working directory.
 expect default-fk 0 '"pose":\[' -- env -C / "$ara" --json fk --q 0 0 0 0 0 0
 expect default-ik 0 '"status":"ok"' -- env -C / "$ara" --json ik --target $pose
-expect default-plan-jump 0 '"status":"ok"' -- env -C / "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5
+expect default-plan-jump 0 '"status":"jumped"' -- env -C / "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5
 expect default-bench-jump 0 '"ours":{' -- env -C / "$ara" --json bench jump --count 2
 expect default-bench-ik 0 '"kdl_restarts"' -- env -C / "$ara" --json bench ik --count 20
 expect default-bench-perception 0 '"ratio"' -- env -C / "$ara" --json bench perception --frames 1 --repeats 1

@@ -34,7 +34,7 @@ ara="$prefix/bin/ara"
 pose="-0.15470731589246356 -0.12249845916984514 0.6705426906980586 -0.7778572772561528 -0.2899242910410039 -0.5505785183760715 0.08800714054453694"
 expect fk 0 '"pose":\[' -- env -C / "$ara" --json fk --q 0 0 0 0 0 0
 expect ik 0 '"status":"ok"' -- env -C / "$ara" --json ik --target $pose
-expect plan-jump 0 '"status":"ok"' -- env -C / "$ara" --json plan-jump --world "$share/worlds/two_slabs.yaml" \
+expect plan-jump 0 '"status":"jumped"' -- env -C / "$ara" --json plan-jump --world "$share/worlds/two_slabs.yaml" \
   --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5
 expect bench-jump 0 '"ours":{' -- env -C / "$ara" --json bench jump --count 2
 expect bench-ik 0 '"kdl_restarts"' -- env -C / "$ara" --json bench ik --count 20

@@ -61,6 +61,9 @@ TEST(JumpExecutor, NominalJumpLandsAndTheFollowerReachesTheMobileConfiguration) 
   const JumpExecution ex = execute_jump(robot(), scene(), "floor", cands, {}, {}, 3);
   ASSERT_TRUE(ex.report.empty()) << ex.report;
   ASSERT_EQ(ex.state.phase, JumpPhase::done) << ex.state.report << " / " << ex.landing.reason;
+  EXPECT_EQ(ex.status, JumpExecutionStatus::jumped);
+  EXPECT_TRUE(ex);
+  EXPECT_EQ(ex.landing.status, LandingChoiceStatus::chosen);
   using P = JumpPhase;
   const std::vector<P> expected = {P::securing_standing, P::to_convenient, P::planning, P::to_target, P::approaching,
                                    P::confirming_contact, P::securing_landing, P::releasing_standing, P::following,
@@ -125,6 +128,8 @@ TEST(JumpExecutor, FaultsHoldBothMagnetsTouchedAndNeverReleaseAFoot) {
   };
   const JumpExecution held = execute_jump(robot(), scene(), "floor", cands, {}, disagree, 3);
   EXPECT_EQ(held.state.phase, JumpPhase::fault_hold);
+  EXPECT_EQ(held.status, JumpExecutionStatus::fault_hold);
+  EXPECT_FALSE(held);
   EXPECT_EQ(held.state.report, "landing magnet sensors disagree");
   EXPECT_EQ(held.log.back().standing, Magnet::touched);
   EXPECT_EQ(held.log.back().landing, Magnet::touching);
@@ -167,6 +172,7 @@ TEST(JumpExecutor, NoReachableCandidateRetriesThenHolds) {
   const std::vector<LandingCandidate> far = {{Eigen::Isometry3d(Eigen::Translation3d(0.6, 0.3, 0)), "target"}};
   const JumpExecution ex = execute_jump(robot(), scene(), "floor", far, {}, {}, 3);
   EXPECT_EQ(ex.state.phase, JumpPhase::holding);
+  EXPECT_EQ(ex.status, JumpExecutionStatus::holding);
   EXPECT_EQ(ex.state.report, "no plan to the landing pose");
   int ik_failures = 0;
   for (const auto& r : ex.log) ik_failures += r.event == JumpEvent::ik_failed;
@@ -194,11 +200,14 @@ TEST(JumpExecutor, BothFeetMustHaveSteelUnderThem) {
   const JumpExecution ex = execute_jump(robot(), small_target, "floor", {cands[0]}, {}, {}, 3);
   EXPECT_EQ(ex.state.phase, JumpPhase::holding);
   EXPECT_EQ(ex.landing.outcomes[0].reason, "the follower's place (-0.30, -0.00) in the landing foot's frame is not on 'target'");
+  EXPECT_EQ(ex.landing.outcomes[0].status, LandingStatus::not_accepted);
+  EXPECT_EQ(ex.landing.status, LandingChoiceStatus::no_landing);
   EXPECT_TRUE(ex.segments.size() == 1 && ex.segments[0].name == "to_convenient");  // it never left P_conv
   // A floor just big enough for foot A: foot B's mobile place is off it, the jump does not start.
   const std::vector<Mesh> small_floor = {sim::mesh_of(world::plate("floor", Eigen::Isometry3d::Identity(), 0.3, 0.3, 0.012)), scene()[1]};
   const JumpExecution none = execute_jump(robot(), small_floor, "floor", cands, {}, {}, 3);
   EXPECT_EQ(none.report, "foot B's place in the mobile configuration (-0.30, 0.00) is not on 'floor'");
   EXPECT_EQ(none.state.phase, JumpPhase::mobile);
+  EXPECT_EQ(none.status, JumpExecutionStatus::not_started);
   EXPECT_TRUE(none.log.empty());
 }

@@ -59,16 +59,17 @@ TEST(Landing, EveryRejectionHasItsReasonAndTheFirstReachableIsChosen) {
       {also_good, "target"},
   };
   const planning::LandingChoice c = planning::plan_landing(robot(), checker, conv(), candidates, {"floor", ""}, {}, 7);
-  ASSERT_TRUE(c.ok) << c.reason;
+  ASSERT_TRUE(c) << c.reason;
+  EXPECT_EQ(c.status, planning::LandingChoiceStatus::chosen);
   ASSERT_EQ(c.outcomes.size(), candidates.size());
   EXPECT_EQ(c.chosen, 3);
   using S = planning::LandingStatus;
-  EXPECT_EQ(c.outcomes[0].status, S::rejected);
+  EXPECT_EQ(c.outcomes[0].status, S::unreachable);
   EXPECT_EQ(c.outcomes[0].reason, "unreachable: no IK solution for the landing pose");
-  EXPECT_EQ(c.outcomes[1].status, S::rejected);
+  EXPECT_EQ(c.outcomes[1].status, S::joint_limit);
   EXPECT_EQ(c.outcomes[1].reason.rfind("J2 beyond its limit (3.00 rad", 0), 0u) << c.outcomes[1].reason;
   EXPECT_EQ(c.outcomes[1].reason.find("J1"), std::string::npos) << c.outcomes[1].reason;
-  EXPECT_EQ(c.outcomes[2].status, S::rejected);
+  EXPECT_EQ(c.outcomes[2].status, S::blocked);
   EXPECT_EQ(c.outcomes[2].reason, "blocked: end_effector / block at the landing pose");
   EXPECT_EQ(c.outcomes[3].status, S::chosen);
   EXPECT_TRUE(c.outcomes[3].reason.empty());
@@ -85,11 +86,13 @@ TEST(Landing, NoneReachableIsReportedWithEveryReason) {
   const std::vector<planning::LandingCandidate> candidates = {{Eigen::Isometry3d(Eigen::Translation3d(2.0, 0, 0)), "a"},
                                                               {Eigen::Isometry3d(Eigen::Translation3d(0, 0, -1.5)), "b"}};
   const planning::LandingChoice c = planning::plan_landing(robot(), checker, conv(), candidates, {"floor", ""}, {}, 1);
-  EXPECT_FALSE(c.ok);
+  EXPECT_FALSE(c);
+  EXPECT_EQ(c.status, planning::LandingChoiceStatus::unreachable);
   EXPECT_EQ(c.chosen, -1);
   EXPECT_EQ(c.reason.rfind("unreachable", 0), 0u) << c.reason;
   for (const auto& o : c.outcomes) {
-    EXPECT_EQ(o.status, planning::LandingStatus::rejected);
+    EXPECT_EQ(o.status, planning::LandingStatus::unreachable);
+    EXPECT_TRUE(planning::rejected(o.status));
     EXPECT_NE(c.reason.find(o.reason), std::string::npos);
   }
 }

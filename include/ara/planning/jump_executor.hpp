@@ -54,7 +54,16 @@ struct TrajectorySegment {
   TimedTrajectory trajectory;
 };
 
+/// How a jump ended: jumped (done: mobile on the new surface), not_started (the mobile
+/// configuration, its footprint or the move to P_conv ruled it out before anything moved: see
+/// report), holding (gave up, held by a confirmed foot: no plan, a motion failed), fault_hold (a
+/// magnet or the world failed: both magnets commanded touched).
+enum class JumpExecutionStatus { jumped, not_started, holding, fault_hold };
+const char* to_string(JumpExecutionStatus status);
+
 struct JumpExecution {
+  JumpExecutionStatus status = JumpExecutionStatus::not_started;
+  explicit operator bool() const { return status == JumpExecutionStatus::jumped; }
   JumpState state;                          // final: done, holding or fault_hold (with the report), or mobile if it never started
   std::vector<PhaseRecord> log;             // every transition, in order
   std::vector<TrajectorySegment> segments;  // every motion commanded, in order

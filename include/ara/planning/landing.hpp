@@ -5,6 +5,7 @@
 // candidate comes back with its status and, when rejected, the reason.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,21 @@ struct LandingCandidate {
   std::string surface;  // the mesh it lies on: the landing foot may touch it in the final approach
 };
 
-enum class LandingStatus { chosen, rejected, not_tried };
+/// One candidate's outcome: chosen, not tried (an earlier one was chosen), or why it was rejected.
+enum class LandingStatus {
+  chosen,
+  not_tried,
+  excluded,      // the caller marked it not to try (e.g. contact failed there before)
+  unreachable,   // no IK solution for the landing pose or its stand-off, even without the joint limits
+  joint_limit,   // reachable only with a joint beyond its limit (the reason names it)
+  blocked,       // every landing configuration, the stand-off or the planned path is in collision
+  no_path,       // RRT-Connect found no path within its iterations
+  timeout,       // a safety net stopped IK or planning
+  not_accepted,  // planned, but the caller's further test (the follower) rejected it
+};
 const char* to_string(LandingStatus status);
+/// True for the statuses that reject a candidate.
+bool rejected(LandingStatus status);
 
 struct LandingOutcome {
   LandingStatus status = LandingStatus::not_tried;
@@ -30,12 +44,18 @@ struct LandingOutcome {
   double ms = 0.0;     // screening and planning it took
 };
 
+/// The choice: a candidate chosen, or none because every candidate is out of the arm's reach
+/// (unreachable or beyond a joint limit, so no re-plan can help), or none for other reasons.
+enum class LandingChoiceStatus { chosen, unreachable, no_landing };
+const char* to_string(LandingChoiceStatus status);
+
 struct LandingChoice {
-  bool ok = false;
+  LandingChoiceStatus status = LandingChoiceStatus::no_landing;
+  explicit operator bool() const { return status == LandingChoiceStatus::chosen; }
   int chosen = -1;                       // index into the candidates, -1 when none
   JumpPlan plan;                         // of the chosen candidate
   std::vector<LandingOutcome> outcomes;  // one per candidate, in their order
-  std::string reason;                    // when none: "unreachable: ..." with every candidate's reason
+  std::string reason;                    // when none: every candidate's reason
   double total_ms = 0.0;
 };
 
@@ -45,11 +65,11 @@ struct LandingParams {
   void validate() const;
 };
 
-/// The screen alone: an empty string when the candidate may be reachable, else the reason it is not
-/// (no IK solution within the joint limits, naming the joint beyond its limit when the pose is
-/// reachable without them; every landing configuration in collision). The landing foot is the one
-/// that is not the checker's base.
-std::string screen_landing(const kinematics::RobotModel& robot, const CollisionChecker& checker, const kinematics::JointVector& start,
+/// The screen alone: nothing when the candidate may be reachable, else its rejection (no IK solution
+/// within the joint limits, naming the joint beyond its limit when the pose is reachable without
+/// them; every landing configuration in collision). The landing foot is the one that is not the
+/// checker's base.
+std::optional<LandingOutcome> screen_landing(const kinematics::RobotModel& robot, const CollisionChecker& checker, const kinematics::JointVector& start,
                            const LandingCandidate& candidate, const ContactAllowance& allow, const LandingParams& params);
 
 /// A further test of a planned candidate (e.g. that the follower can follow from there): an empty
