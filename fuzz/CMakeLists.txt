@@ -18,6 +18,8 @@ ara_fuzz_target(perception_config DEPS ara::perception)
 ara_fuzz_target(urdf DEPS ara::kinematics)
 ara_fuzz_target(marker_map DEPS ara::localization)
 ara_fuzz_target(pose DEPS ara_cli)
+# The fault text's parser alone: the rest of ara::sim needs MuJoCo, OMPL and Embree.
+ara_fuzz_target(fault SOURCES ${PROJECT_SOURCE_DIR}/src/sim/fault.cpp DEPS ara::hal fmt::fmt)
 # The header's parser alone: the rest of ara::inspection needs libtorch.
 ara_fuzz_target(model_header SOURCES ${PROJECT_SOURCE_DIR}/src/inspection/model_header.cpp DEPS ara::core fmt::fmt)
 

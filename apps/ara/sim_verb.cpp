@@ -104,9 +104,15 @@ void add_sim_verb(CLI::App& app, Output& out, std::function<void()>& run) {
                     "each foot's displacement from where it settled (mm)", "arm tracking error (mrad)"},
                    {false, false, false, false});
       }
-      out.emit(scenario_json(r), fmt::format("{}: {}{} after {:.2f} s simulated ({:.1f}x real time); feet moved {:.3f} / {:.3f} mm",
-                                             r.scenario, r.outcome, r.reason.empty() ? "" : " (" + r.reason + ")", r.sim_time_s,
-                                             r.realtime_factor, r.max_displacement_mm[0], r.max_displacement_mm[1]));
+      std::string what = fmt::format("feet moved {:.3f} / {:.3f} mm", r.max_displacement_mm[0], r.max_displacement_mm[1]);
+      if (r.scenario == "drive")
+        what = fmt::format("drove {:.4f} m of {:.4f} m commanded, the encoders say {:.4f} m ({:.1f} mm apart)", r.travelled_m, r.commanded_m,
+                           r.odometry_m, r.odometry_error_mm);
+      if (r.scenario == "jump" && r.landing_error_mm >= 0)
+        what = fmt::format("tracking within {:.1f} mrad; foot B landed {:.2f} mm / {:.2f} deg from FK of the plan, foot A followed to {:.2f} mm",
+                           1e3 * r.tracking_max_rad, r.landing_error_mm, r.landing_error_deg, r.follower_error_mm);
+      out.emit(scenario_json(r), fmt::format("{}: {}{} after {:.2f} s simulated ({:.1f}x real time); {}", r.scenario, r.outcome,
+                                             r.reason.empty() ? "" : " (" + r.reason + ")", r.sim_time_s, r.realtime_factor, what));
     };
   });
 }
