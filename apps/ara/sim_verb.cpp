@@ -64,7 +64,7 @@ void add_sim_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   add_pose_option(*cmd, "--standing", a->standing, "jump: foot A's sole in the world (default: the paper's jump on two_slabs)");
   cmd->add_option("--target", a->targets, "jump: a landing pose for foot B, X Y Z QX QY QZ QW (world; repeat for more)")->expected(7)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_option("--plot", a->plot, "magnet gaps, adhesion, displacement and tracking over time (PNG)");
-  cmd->add_option("--mjcf", a->mjcf, "also write the generated MuJoCo model here");
+  cmd->add_option("--mjcf", a->mjcf, "also write the MuJoCo model the scenario ran (generated; the robot where it started)");
   add_data_option(*cmd, "--urdf", a->urdf, "robot model");
   add_data_option(*cmd, "--robot", a->robot, "robot facts");
   cmd->callback([a, &out, &run] {
@@ -84,10 +84,8 @@ void add_sim_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       for (std::size_t i = 0; i < a->targets.size(); i += 7) o.targets.push_back(core::pose_from_7(std::span<const double>(a->targets).subspan(i, 7)));
       const sim::ScenarioResult r = sim::run_scenario(w, robot, facts, o);
       if (!a->mjcf.empty()) {
-        sim::InitialPose start;
-        start.T_world_foot_a = o.standing.value_or(Eigen::Isometry3d::Identity());
         std::ofstream file(a->mjcf);
-        file << sim::robot_world_mjcf(robot, facts, w, start, o.sim.physics);
+        file << r.mjcf;
         if (!file) throw core::InputError(fmt::format("sim: cannot write {}", a->mjcf));
       }
       if (!a->plot.empty()) {

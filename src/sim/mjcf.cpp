@@ -184,7 +184,7 @@ std::string robot_world_mjcf(const kinematics::RobotModel& robot, const core::Ro
       if (link == "base_link" || link == "end_effector" || link == robot.a_to_b.tip()) continue;
       // The link that follows joint i: its pose in the joint frame at q = 0.
       const Eigen::Isometry3d in_joint = joint_frames[i].inverse() * link_poses[l];
-      if ((in_joint.translation().norm() > 1e-9 || !in_joint.linear().isIdentity(1e-9))) continue;
+      if (in_joint.translation().norm() > 1e-9 || !in_joint.linear().isIdentity(1e-9)) continue;
       for (const auto& b : robot.boxes)
         if (b.link == link) {
           x += fmt::format(R"(<geom name="{}_box" type="box" group="1" size="{}" {} mass="{:.9g}"/>)" "\n", link, vec(b.size / 2),

@@ -181,6 +181,7 @@ void finish(ScenarioResult& r, const Simulation& sim, const std::chrono::steady_
     r.outcome = "fell";
     r.reason = fmt::format("fell at {:.3f} s: {}", r.fall.time_s, r.fall.cause);
   }
+  r.mjcf = sim.mjcf();
   r.sim_time_s = sim.time_s();
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.realtime_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;

@@ -73,6 +73,7 @@ struct ScenarioResult {
   kinematics::JointVector peak_torque_nm = kinematics::JointVector::Zero();  // |joint torque|, each joint's largest
   std::vector<ScenarioEvent> events;
   std::vector<ScenarioSample> samples;
+  std::string mjcf;  // the model the scenario ran (robot where it started)
 };
 
 /// Runs the scenario on `world` (the robot placed on the largest member of the kind it needs:
