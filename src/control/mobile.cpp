@@ -22,6 +22,14 @@ void DriveParams::validate() const {
   core::require_finite("drive.gyro_bias", gyro_bias);
 }
 
+void DriveParams::set_wheels(const core::WheelFacts& w) {
+  wheel_radius = w.radius;
+  track = w.track;
+  max_wheel_speed = w.max_speed;
+  encoder_ticks = w.encoder_ticks;
+  validate();
+}
+
 Odometry::Odometry(const DriveParams& params, const Pose2& start) : p_(params) {
   p_.validate();
   x_ << start.x, start.y, start.phi, 0.0;

@@ -136,3 +136,21 @@ TEST(Coverage, LanesStayAMarginFromEdgesAndHolesAndCoverTheRest) {
   p.overlap = 1.5;
   EXPECT_THROW(coverage_lanes(plate, p), core::ParameterError);
 }
+
+TEST(Drive, TheDefaultsAreTheRobotFilesWheels) {
+  // One source for the wheels: config/robot.yaml. The in-code defaults must agree with it, and
+  // set_wheels takes any other robot file's.
+  const core::RobotFacts f = core::load_robot_facts(std::string(ARA_SOURCE_DIR) + "/config/robot.yaml");
+  const control::DriveParams defaults;
+  control::DriveParams p;
+  p.wheel_radius = p.track = p.max_wheel_speed = 1.0;
+  p.encoder_ticks = 1;
+  p.set_wheels(f.wheels);
+  EXPECT_DOUBLE_EQ(p.wheel_radius, defaults.wheel_radius);
+  EXPECT_DOUBLE_EQ(p.track, defaults.track);
+  EXPECT_DOUBLE_EQ(p.max_wheel_speed, defaults.max_wheel_speed);
+  EXPECT_EQ(p.encoder_ticks, defaults.encoder_ticks);
+  core::WheelFacts bad = f.wheels;
+  bad.radius = -0.01;
+  EXPECT_THROW(p.set_wheels(bad), core::ParameterError);
+}

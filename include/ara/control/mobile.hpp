@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "ara/control/path.hpp"
+#include "ara/core/robot_facts.hpp"
 #include "ara/control/pid.hpp"
 
 namespace ara::control {
@@ -32,6 +33,8 @@ struct DriveParams {
   double gyro_noise = 0.002;      // rad/s, white, per sample
   double gyro_bias = 0.003;       // rad/s, constant (unknown to the estimator)
   void validate() const;
+  /// The wheels' facts of config/robot.yaml (radius, track, speed limit, encoder); validates.
+  void set_wheels(const core::WheelFacts& wheels);
 };
 
 /// EKF on (x, y, phi, gyro bias): predicts with the encoders' distance and the gyro's rate, and
