@@ -62,6 +62,7 @@ add_subdirectory(src/planning)
 add_subdirectory(src/inspection)
 add_subdirectory(src/hal)
 add_subdirectory(src/sim)
+add_subdirectory(src/mission)
 add_subdirectory(bench)
 add_subdirectory(apps/ara)
 include(cmake/ara_install.cmake)  # the data layout, install rules, the exported package ara::

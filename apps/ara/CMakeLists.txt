@@ -7,8 +7,9 @@ add_executable(ara main.cpp world_verb.cpp render_verb.cpp perceive_verb.cpp per
 target_link_libraries(ara PRIVATE ara_cli ara::core ara::world ara::bench ara::perception ara::kinematics ara::localization ara::control ara::planning ara::sim CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt ara_warnings opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(ara SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
-add_executable(ara-inspection inspection_main.cpp inspection_verb.cpp)
-target_link_libraries(ara-inspection PRIVATE ara_cli ara::inspection ara_bench_inspection fmt::fmt ara_warnings)
+add_executable(ara-inspection inspection_main.cpp inspection_verb.cpp mission_verb.cpp plot.cpp)
+target_link_libraries(ara-inspection PRIVATE ara_cli ara::inspection ara_bench_inspection ara_bench_mission fmt::fmt ara_warnings opencv_core opencv_imgproc opencv_imgcodecs)
+target_include_directories(ara-inspection SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 set_target_properties(ara ara-inspection PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_dependencies(ara ara-inspection)  # ara runs it for the inspection verbs

@@ -43,7 +43,7 @@ Eigen::Isometry3d camera_pose(const world::World& world, const std::vector<doubl
 }
 
 const std::vector<std::string>& inspection_verbs() {
-  static const std::vector<std::string> verbs = {"make-seg-data", "train", "eval-seg", "segment", "defect-map"};
+  static const std::vector<std::string> verbs = {"make-seg-data", "train", "eval-seg", "segment", "defect-map", "mission"};
   return verbs;
 }
 

@@ -31,7 +31,10 @@ void add_control_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_world_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_sim_verb(CLI::App& app, Output& out, std::function<void()>& run);
-void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run);  // after `bench` (adds `bench segment`)
+void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run);
+void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run);  // in ara-inspection: it runs the CNN
+/// --threads for the verbs that run the CNN (0: one per hardware thread).
+void add_threads_option(CLI::App& cmd, int& threads);  // after `bench` (adds `bench segment`)
 /// The verbs that ara-inspection runs (besides `bench segment`).
 const std::vector<std::string>& inspection_verbs();
 

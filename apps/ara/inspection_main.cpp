@@ -12,5 +12,6 @@ int main(int argc, char** argv) {
   return ara::app::run_program(argc, argv, [](CLI::App& app, ara::app::Output& out, std::function<void()>& run) {
     app.add_subcommand("bench", "benchmarks")->require_subcommand(1);
     ara::app::add_inspection_verbs(app, out, run);
+    ara::app::add_mission_verb(app, out, run);
   });
 }

@@ -13,11 +13,9 @@
 #include "seg_data.hpp"
 
 namespace ara::app {
-namespace {
 void add_threads_option(CLI::App& cmd, int& threads) {
   cmd.add_option("--threads", threads, "CPU threads (0: one per hardware thread)")->capture_default_str()->check(CLI::Range(0, 256));
 }
-}  // namespace
 
 void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run) {
   // ara make-seg-data

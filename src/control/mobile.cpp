@@ -36,6 +36,19 @@ Odometry::Odometry(const DriveParams& params, const Pose2& start) : p_(params) {
   P_ = Eigen::Vector4d(1e-8, 1e-8, 1e-8, 1e-4).asDiagonal();  // the start is known; the bias is not
 }
 
+void Odometry::correct(const Pose2& z, double sigma_xy, double sigma_phi) {
+  if (!std::isfinite(z.x) || !std::isfinite(z.y) || !std::isfinite(z.phi) || !(sigma_xy > 0) || !(sigma_phi > 0)) return;
+  Eigen::Matrix<double, 3, 4> H = Eigen::Matrix<double, 3, 4>::Zero();
+  H.leftCols<3>().setIdentity();
+  const Eigen::Vector3d r(z.x - x_[0], z.y - x_[1], wrap_angle(z.phi - x_[2]));
+  const Eigen::Matrix3d R = Eigen::Vector3d(sigma_xy * sigma_xy, sigma_xy * sigma_xy, sigma_phi * sigma_phi).asDiagonal();
+  const Eigen::Matrix3d S = H * P_ * H.transpose() + R;
+  const Eigen::Matrix<double, 4, 3> K = P_ * H.transpose() * S.inverse();
+  x_ += K * r;
+  x_[2] = wrap_angle(x_[2]);
+  P_ = (Eigen::Matrix4d::Identity() - K * H) * P_;
+}
+
 void Odometry::update(long ticks_left, long ticks_right, double gyro, double dt) {
   if (!(dt > 0) || !std::isfinite(gyro)) return;
   const double per_tick = 2.0 * std::numbers::pi * p_.wheel_radius / p_.encoder_ticks;

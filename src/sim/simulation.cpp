@@ -55,6 +55,10 @@ struct Simulation::Impl {
   struct ClockView : hal::Clock {
     Impl* s;
     double now_s() const override { return s->d->time; }
+    bool wait_until(double t_s) override {
+      while (s->d->time < t_s - 0.5 * s->m->opt.timestep && !s->fall.fell && !s->stopped) s->step();
+      return !s->fall.fell && !s->stopped;
+    }
   };
   struct DriveView : hal::Drive {
     Impl* s;
@@ -129,6 +133,8 @@ struct Simulation::Impl {
 
   std::vector<Fault> pending;
   FallReport fall;
+  std::function<void()> observer;
+  bool stopped = false;
   double airborne_since = -1.0;
 
   ClockView clock_view;
@@ -253,7 +259,7 @@ struct Simulation::Impl {
     int geom = -1;
     const double h = mj_ray(m, d, origin.data(), dir.data(), groups, 1, -1, &geom);
     if (h < 0 || h > kRayLift + p.magnet_ray_range_m) return std::numeric_limits<double>::infinity();
-    return std::max(0.0, h - kRayLift);
+    return h - kRayLift;  // negative: the sole is pressed into the steel's soft contact
   }
 
   // The arrays' loops at 1 kHz inside one physics step, then their pull and face pads for the step.
@@ -287,7 +293,7 @@ struct Simulation::Impl {
           ++under;
           const double w = 0.5 + y / facts.magnets.width;  // 1 at the left edge, 0 at the right
           const double retraction = w * g_left + (1 - w) * g_right;
-          const double f = force_scale[foot] * 2.0 * facts.magnet_force_n(retraction + s) / (n * n);
+          const double f = force_scale[foot] * 2.0 * facts.magnet_force_n(std::max(0.0, retraction + s)) / (n * n);
           const Eigen::Vector3d point = origin + R * Eigen::Vector3d(x, y, 0.0);
           force += f * pull_dir;
           torque += (point - com).cross(f * pull_dir);
@@ -423,6 +429,7 @@ struct Simulation::Impl {
     servo();
     mj_step(m, d);
     detect_fall();
+    if (observer) observer();
   }
 
   hal::WheelTicks ticks(int foot) const {
@@ -535,6 +542,8 @@ bool Simulation::run_for(double duration_s) {
 }
 
 void Simulation::inject(const Fault& fault) { impl_->pending.push_back(fault); }
+void Simulation::set_observer(std::function<void()> observer) { impl_->observer = std::move(observer); }
+void Simulation::stop() { impl_->stopped = true; }
 double Simulation::time_s() const { return impl_->d->time; }
 const FallReport& Simulation::fall() const { return impl_->fall; }
 kinematics::JointVector Simulation::joint_angles_true() const { return impl_->joints_true(); }

@@ -44,6 +44,12 @@ class Odometry {
   Odometry(const DriveParams& params, const Pose2& start);
   /// One step from the encoder counts and the gyro reading; no allocation.
   void update(long ticks_left, long ticks_right, double gyro, double dt);
+  /// The encoders' counts now, so that the next update() counts from them (after a reset or when
+  /// the counters did not start at zero); no motion is integrated.
+  void set_ticks(long ticks_left, long ticks_right) { last_l_ = ticks_left, last_r_ = ticks_right; }
+  /// A Kalman update with an absolute pose (a marker fix) of standard deviations sigma_xy (m) and
+  /// sigma_phi (rad); ignored when not finite. No allocation.
+  void correct(const Pose2& measured, double sigma_xy, double sigma_phi);
   Pose2 pose() const { return {x_[0], x_[1], x_[2]}; }
   double gyro_bias() const { return x_[3]; }
   const Eigen::Matrix4d& covariance() const { return P_; }

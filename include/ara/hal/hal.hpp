@@ -23,6 +23,9 @@ class Clock {
  public:
   virtual ~Clock() = default;
   virtual double now_s() const = 0;
+  /// Returns at `t_s` (the real robot sleeps; the simulation steps its physics until then); false
+  /// when the body can no longer run (the simulation stopped: fallen, or its run was ended).
+  virtual bool wait_until(double t_s) = 0;
 };
 
 /// Cumulative encoder counts of one foot's two wheels (positive: the foot's +x).

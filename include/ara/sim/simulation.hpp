@@ -6,6 +6,7 @@
 // rendered by our Embree camera at the simulated pose, a fall detector and fault injection.
 // MuJoCo stays inside this module's sources: nothing here includes it.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -74,6 +75,10 @@ class Simulation {
   /// Steps until `duration_s` more has passed or the robot fell; returns false on a fall.
   bool run_for(double duration_s);
   void inject(const Fault& fault);
+  /// Called after every physics step (the evaluator's truth recorder; it must not touch the hal).
+  void set_observer(std::function<void()> observer);
+  /// Ends the run: the clock's wait_until returns false from now on.
+  void stop();
 
   double time_s() const;
   const FallReport& fall() const;

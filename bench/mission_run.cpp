@@ -1,0 +1,344 @@
+#include "mission_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <set>
+
+#include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "ara/core/error.hpp"
+#include "ara/core/random.hpp"
+#include "ara/core/region_raster.hpp"
+#include "ara/inspection/defect_map.hpp"
+#include "ara/kinematics/ik.hpp"
+#include "ara/mission/executive.hpp"
+#include "ara/planning/jump_executor.hpp"
+#include "ara/sim/scenarios.hpp"
+#include "ara/sim/scene.hpp"
+#include "ara/sim/simulation.hpp"
+#include "ara/world/corrosion.hpp"
+
+namespace ara::bench {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Eigen::AlignedBox2d bounds(const core::Region& r) {
+  Eigen::AlignedBox2d b;
+  for (const auto& v : r.outline) b.extend(v);
+  return b;
+}
+
+// Where foot A starts: on the largest level member, along its long axis, foot B's rear 2 cm in
+// from the edge behind; or at the given x, y, yaw on the level member under it.
+Eigen::Isometry3d start_pose(const world::World& w, const core::RobotFacts& facts, const MissionRunOptions& o) {
+  const planning::JumpExecutionParams jp;
+  if (o.start) {
+    for (const auto& m : w.members) {
+      if (m.pose.linear().col(2).z() < 0.95) continue;
+      const Eigen::Vector3d q = m.pose.inverse() * Eigen::Vector3d((*o.start)[0], (*o.start)[1], m.pose.translation().z());
+      if (!m.face.contains(q.head<2>())) continue;
+      const double yaw = (*o.start)[2];
+      return sim::on_face(m, q.head<2>(), Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0));
+    }
+    throw core::InputError(fmt::format("mission: --start {} {} is not on a level member", (*o.start)[0], (*o.start)[1]));
+  }
+  const world::Member* best = nullptr;
+  for (const auto& m : w.members)
+    if (m.pose.linear().col(2).z() > 0.95 && (!best || m.face.area() > best->face.area())) best = &m;
+  if (!best) throw core::InputError("mission: the world has no level member to start on");
+  const Eigen::AlignedBox2d b = bounds(best->face);
+  const int axis = b.sizes().x() >= b.sizes().y() ? 0 : 1;
+  Eigen::Vector2d uv = b.center();
+  uv[axis] = b.min()[axis] - jp.mobile.translation().x() + facts.footprint_length / 2 + 0.02;
+  return sim::on_face(*best, uv, best->pose.linear().col(axis));
+}
+
+Eigen::Isometry3d perturbed(const Eigen::Isometry3d& T, double metres, double degrees, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+  const Eigen::Vector3d shift(u(rng), u(rng), u(rng));
+  Eigen::Isometry3d out = T;
+  out.translation() += metres * shift / std::max(1.0, shift.norm());
+  out.linear() = Eigen::AngleAxisd(u(rng) * degrees * kPi / 180, axis).toRotationMatrix() * T.linear();
+  return out;
+}
+
+kinematics::JointVector mobile_configuration(const kinematics::RobotModel& robot) {
+  const planning::JumpExecutionParams p;
+  const kinematics::IkResult r = kinematics::IkSolver(robot.a_to_b).solve(p.mobile, p.convenient);
+  if (r.status != kinematics::IkStatus::ok) throw core::InputError("mission: no IK solution for the mobile configuration: " + r.reason);
+  return r.q;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+struct MemberScore {
+  double coverage = 0;
+  std::optional<double> iou;
+  int frames = 0;
+};
+
+// A member's coverage and IoU: the built face's cells looked up in the robot's map (drawn frame).
+MemberScore score(const world::World& w, const world::Member& m, const mission::MemberInspection* mi, double cell) {
+  MemberScore s;
+  if (!mi || !mi->map) return s;
+  s.frames = mi->frames;
+  const core::RegionRaster raster(m.face, world::kFaceTexel);
+  const world::FaceTexture truth(raster, m.corrosion, 0);
+  const inspection::SurfaceGrid& g = mi->map->grid();
+  const std::vector<std::int8_t> cells = mi->map->cells();
+  const Eigen::Isometry3d T_drawn_built = g.T_world_surface.inverse() * m.pose;
+  auto under_decal = [&](const Eigen::Vector2d& xy) {
+    for (const world::Marker& mk : w.markers)
+      if (mk.member == m.name && (Eigen::Rotation2Dd(-mk.yaw) * (xy - mk.xy)).cwiseAbs().maxCoeff() < 0.7 * mk.size) return true;
+    return false;
+  };
+  const Eigen::AlignedBox2d b = bounds(m.face);
+  long on_face = 0, seen = 0, tp = 0, fp = 0, fn = 0;
+  for (double y = b.min().y() + cell / 2; y < b.max().y(); y += cell)
+    for (double x = b.min().x() + cell / 2; x < b.max().x(); x += cell) {
+      const Eigen::Vector2d xy(x, y);
+      if (!raster.contains(xy) || under_decal(xy)) continue;
+      ++on_face;
+      const Eigen::Vector2d d = (T_drawn_built * Eigen::Vector3d(x, y, 0)).head<2>() - g.origin;
+      const int c = static_cast<int>(std::floor(d.x() / g.cell)), r = static_cast<int>(std::floor(d.y() / g.cell));
+      if (c < 0 || r < 0 || c >= g.cols || r >= g.rows) continue;
+      const std::int8_t v = cells[static_cast<std::size_t>(r) * g.cols + c];
+      if (v < 0) continue;
+      ++seen;
+      const bool rust = truth.defect_at(xy), said = v == 1;
+      tp += rust && said, fp += !rust && said, fn += rust && !said;
+    }
+  s.coverage = on_face ? static_cast<double>(seen) / on_face : 0;
+  if (m.corrosion && tp + fp + fn > 0) s.iou = static_cast<double>(tp) / (tp + fp + fn);
+  return s;
+}
+
+// ---- pictures ----
+cv::Scalar mode_colour(int mode) {
+  switch (static_cast<mission::Mode>(mode)) {
+    case mission::Mode::mobile: return {60, 170, 40};
+    case mission::Mode::inchworm: return {0, 140, 255};
+    case mission::Mode::hold: return {0, 0, 220};
+    default: return {200, 120, 0};
+  }
+}
+
+// The structure seen along `view` (world to image: x right, y up after projection), the members
+// filled, the robot's defect maps laid on them, the path of foot A coloured by mode, jump points.
+void draw_structure(const std::string& path, const world::World& w, const mission::MissionReport& rep, const mission::Drawing& drawing,
+                    const std::vector<MissionSample>& samples, const Eigen::Matrix3d& view, const std::string& title) {
+  auto project = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d((view * p).x(), (view * p).y()); };
+  Eigen::AlignedBox2d box;
+  for (const auto& m : w.members)
+    for (const auto& v : m.face.outline) box.extend(project(m.pose * Eigen::Vector3d(v.x(), v.y(), 0)));
+  const int W = 1000, H = 760, margin = 50;
+  const double scale = std::min((W - 2 * margin) / box.sizes().x(), (H - 2 * margin - 30) / box.sizes().y());
+  auto px = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector2d q = project(p);
+    return cv::Point(static_cast<int>(margin + (q.x() - box.min().x()) * scale), static_cast<int>(H - margin - (q.y() - box.min().y()) * scale));
+  };
+  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
+  // Members, far first (by depth along the view's z).
+  std::vector<int> order(w.members.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return (view * w.members[a].pose.translation()).z() < (view * w.members[b].pose.translation()).z(); });
+  for (int i : order) {
+    const auto& m = w.members[i];
+    std::vector<cv::Point> poly;
+    for (const auto& v : m.face.outline) poly.push_back(px(m.pose * Eigen::Vector3d(v.x(), v.y(), 0)));
+    const double facing = std::abs((view * m.pose.linear().col(2)).z());
+    const int shade = static_cast<int>(235 - 60 * (1 - facing));
+    cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(shade, shade, shade), cv::LINE_AA);
+    cv::polylines(img, poly, true, cv::Scalar(90, 90, 90), 1, cv::LINE_AA);
+    const int di = drawing.find(m.name);
+    if (di >= 0 && rep.members.size() > static_cast<std::size_t>(di) && rep.members[di].map) {
+      const inspection::DefectMap& map = *rep.members[di].map;
+      const auto cells = map.cells();
+      const auto& g = map.grid();
+      for (int r = 0; r < g.rows; ++r)
+        for (int c = 0; c < g.cols; ++c) {
+          const std::int8_t v = cells[static_cast<std::size_t>(r) * g.cols + c];
+          if (v < 0) continue;
+          const Eigen::Vector2d xy = g.centre(c, r);
+          const cv::Point q = px(g.T_world_surface * Eigen::Vector3d(xy.x(), xy.y(), 0));
+          const int rad = std::max(1, static_cast<int>(0.5 * g.cell * scale));
+          cv::rectangle(img, q - cv::Point(rad, rad), q + cv::Point(rad, rad), v ? cv::Scalar(40, 60, 190) : cv::Scalar(200, 215, 200), cv::FILLED);
+        }
+    }
+    cv::putText(img, m.name, px(m.pose * Eigen::Vector3d(bounds(m.face).center().x(), bounds(m.face).center().y(), 0)),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  }
+  for (std::size_t i = 1; i < samples.size(); ++i)
+    cv::line(img, px(samples[i - 1].foot_a), px(samples[i].foot_a), mode_colour(samples[i].mode), 3, cv::LINE_AA);
+  for (const auto& j : rep.jumps) {
+    cv::drawMarker(img, px(j.T_world_a_before.translation()), j.succeeded ? cv::Scalar(0, 140, 255) : cv::Scalar(0, 0, 220), cv::MARKER_TILTED_CROSS, 18, 2);
+    if (j.succeeded) cv::drawMarker(img, px(j.T_world_b_landed.translation()), cv::Scalar(0, 140, 255), cv::MARKER_DIAMOND, 14, 2);
+  }
+  cv::putText(img, title, cv::Point(12, 24), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(img, "foot A: mobile (green), inch-worm (orange), hold (red); jumps: x start, diamond landing; map: red rust, green-grey sound",
+              cv::Point(12, H - 14), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  cv::imwrite(path, img);
+}
+
+}  // namespace
+
+mission::Drawing drawing_of(const world::World& w, const core::RobotFacts& facts, double as_built_m, double as_built_deg, std::uint64_t seed) {
+  mission::Drawing d;
+  std::mt19937_64 rng(core::mix64(seed ^ 0xd7a3196ULL));
+  for (const auto& m : w.members) {
+    mission::DrawnMember dm;
+    dm.name = m.name;
+    dm.T_world_member = perturbed(m.pose, as_built_m, as_built_deg, rng);
+    dm.face = m.face;
+    dm.mesh = sim::mesh_of(m);
+    const Eigen::Isometry3d T_drawn_built = dm.T_world_member * m.pose.inverse();
+    for (auto& v : dm.mesh.vertices) v = T_drawn_built * v;
+    d.members.push_back(std::move(dm));
+  }
+  for (const auto& mk : w.markers) d.markers.markers.push_back({mk.id, mk.dictionary, mk.size, world::marker_pose(w, mk)});
+  mission::DrawingParams p;
+  p.footprint_length = facts.footprint_length;
+  p.footprint_width = facts.footprint_width;
+  mission::connect(d, p);
+  return d;
+}
+
+MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robot, const core::RobotFacts& facts,
+                       const inspection::Segmenter* segmenter, const MissionRunOptions& o) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const Eigen::Isometry3d start = start_pose(w, facts, o);
+  sim::SimParams sp;
+  sp.camera = world::CameraModel{};
+  sim::InitialPose ip;
+  ip.T_world_foot_a = start;
+  ip.q = mobile_configuration(robot);
+  sim::Simulation sim(w, robot, facts, ip, sp, o.seed);
+  for (const auto& f : o.faults) sim.inject(f);
+
+  mission::MissionParams mp;
+  mp.perception.set_footprint(facts.footprint_length, facts.footprint_width);
+  mp.perception.camera = sp.camera->intrinsics;
+  mp.camera = sp.camera->intrinsics;
+  mp.drive.set_wheels(facts.wheels);
+  mp.jump.footprint_length = facts.footprint_length;
+  mp.jump.footprint_width = facts.footprint_width;
+  mp.max_sim_time_s = o.max_sim_time_s;
+  mp.seed = o.seed;
+  std::mt19937_64 rng(core::mix64(o.seed ^ 0x57a27ULL));
+  const Eigen::Isometry3d believed = perturbed(start, o.start_error_m, o.start_error_deg, rng);
+  // The operator's placement is on the surface: keep the error in its plane.
+  Eigen::Isometry3d prior = start;
+  prior.translation() += start.linear() * Eigen::Vector3d((start.inverse() * believed).translation().x(), (start.inverse() * believed).translation().y(), 0);
+  const Eigen::Vector3d xb = (start.inverse() * believed).linear().col(0);
+  prior.linear() = start.linear() * Eigen::AngleAxisd(std::atan2(xb.y(), xb.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+
+  mission::Executive ex(sim.robot(), robot, drawing_of(w, facts, o.as_built_m, o.as_built_deg, o.seed), mp, segmenter, prior);
+
+  MissionRun run;
+  double next_sample = 0, next_progress = 0;
+  sim.set_observer([&] {
+    const double t = sim.time_s();
+    if (t + 1e-9 < next_sample) return;
+    next_sample += 1.0 / o.sample_rate_hz;
+    MissionSample s;
+    s.t = t;
+    s.mode = static_cast<int>(ex.mode());
+    s.foot_a = sim.foot(hal::Foot::a).T_world_foot.translation();
+    s.foot_b = sim.foot(hal::Foot::b).T_world_foot.translation();
+    s.estimate = ex.estimate().translation();
+    const auto ga = sim.array_gaps(hal::Foot::a), gb = sim.array_gaps(hal::Foot::b);
+    s.gap_a_mm = 500 * (ga.first + ga.second);
+    s.gap_b_mm = 500 * (gb.first + gb.second);
+    if (ex.mode() != mission::Mode::inchworm && ex.mode() != mission::Mode::hold) s.localization_error_mm = 1e3 * (s.estimate - s.foot_a).norm();
+    run.samples.push_back(s);
+    if (o.progress) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (wall >= next_progress) {
+        next_progress = wall + 0.5;
+        std::fprintf(stderr, "\r[mission] robot time %6.1f s  wall %6.1f s  %-9s  jumps %zu  frames %d   ", t, wall, mission::to_string(ex.mode()),
+                     ex.report().jumps.size(), ex.report().frames);
+        std::fflush(stderr);
+      }
+    }
+  });
+  const mission::MissionReport& rep = ex.run(o.goal);
+  sim.set_observer({});
+  if (o.progress) std::fprintf(stderr, "\n");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  const sim::FallReport& fall = sim.fall();
+  std::string status = fall.fell ? "fell" : mission::to_string(rep.status);
+  nlohmann::json members = nlohmann::json::array();
+  std::vector<double> coverage;
+  const mission::Drawing& drawing = ex.drawing();
+  const std::set<int> route(rep.route.begin(), rep.route.end());
+  for (std::size_t i = 0; i < w.members.size(); ++i) {
+    const int di = drawing.find(w.members[i].name);
+    const mission::MemberInspection* mi = di >= 0 ? &rep.members[di] : nullptr;
+    const MemberScore s = score(w, w.members[i], mi, mp.map_cell_m);
+    const bool visited = mi && mi->visited;
+    if (visited) coverage.push_back(s.coverage);
+    members.push_back({{"name", w.members[i].name},
+                       {"standable", di >= 0 && drawing.members[di].standable},
+                       {"in_route", route.count(di) > 0},
+                       {"visited", visited},
+                       {"frames", s.frames},
+                       {"coverage", s.coverage},
+                       {"defect_iou", s.iou ? nlohmann::json(*s.iou) : nlohmann::json(nullptr)}});
+  }
+  std::vector<double> loc;
+  for (const auto& s : run.samples)
+    if (s.localization_error_mm >= 0) loc.push_back(s.localization_error_mm);
+  nlohmann::json events = nlohmann::json::array(), jumps = nlohmann::json::array();
+  for (const auto& e : rep.events) events.push_back({{"t", e.t}, {"mode", mission::to_string(e.mode)}, {"what", e.what}});
+  int succeeded = 0;
+  for (const auto& j : rep.jumps) {
+    succeeded += j.succeeded;
+    jumps.push_back({{"from", j.from}, {"to", j.to}, {"t_start", j.t_start}, {"t_end", j.t_end}, {"succeeded", j.succeeded}, {"status", j.status}, {"reason", j.reason}});
+  }
+  const double sim_time = sim.time_s();
+  run.report = {
+      {"status", status},
+      {"fell", fall.fell},
+      {"fall", fall.fell ? nlohmann::json{{"time_s", fall.time_s}, {"cause", fall.cause}} : nlohmann::json(nullptr)},
+      {"reason", fall.fell ? fmt::format("fell at {:.2f} s: {}", fall.time_s, fall.cause) : rep.reason},
+      {"fault", rep.fault},
+      {"seed", o.seed},
+      {"members", members},
+      {"jumps", {{"attempted", rep.jumps.size()}, {"succeeded", succeeded}, {"list", jumps}}},
+      {"localization_error_mm", {{"median", median(loc)}, {"max", loc.empty() ? 0.0 : *std::max_element(loc.begin(), loc.end())}, {"samples", loc.size()}}},
+      {"marker_fixes", rep.marker_fixes},
+      {"frames", rep.frames},
+      {"sim_time_s", sim_time},
+      {"wall_time_s", wall},
+      {"realtime_factor", wall > 0 ? sim_time / wall : 0.0},
+      {"wall_ms_by_part", {{"camera_render", rep.capture_ms}, {"perception", rep.perception_ms}, {"markers", rep.localization_ms},
+                           {"cnn_and_map", rep.cnn_ms}, {"jump_planning", rep.planning_ms},
+                           {"physics_and_rest", 1e3 * wall - rep.capture_ms - rep.perception_ms - rep.localization_ms - rep.cnn_ms - rep.planning_ms}}},
+      {"events", events}};
+  if (!o.out_dir.empty()) {
+    std::filesystem::create_directories(o.out_dir);
+    std::ofstream(std::filesystem::path(o.out_dir) / "report.json") << run.report.dump(2) << "\n";
+    const std::string title = fmt::format("mission: {} | jumps {}/{} | robot time {:.0f} s", status, succeeded, rep.jumps.size(), sim_time);
+    draw_structure((std::filesystem::path(o.out_dir) / "top.png").string(), w, rep, drawing, run.samples, Eigen::Matrix3d::Identity(), "from above | " + title);
+    const Eigen::Matrix3d oblique = (Eigen::AngleAxisd(-0.95, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+    draw_structure((std::filesystem::path(o.out_dir) / "oblique.png").string(), w, rep, drawing, run.samples, oblique, "oblique | " + title);
+  }
+  return run;
+}
+
+}  // namespace ara::bench

@@ -1,0 +1,62 @@
+#pragma once
+// `ara mission`: the executive (ara::mission) on the MuJoCo robot in a world, and its evaluation
+// against the truth that only the simulation knows: falls, localisation error, each member's
+// coverage and defect-map IoU. The executive sees the hal and a drawing of the world offset by an
+// as-built error; this file is the only place that holds both.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "ara/core/robot_facts.hpp"
+#include "ara/kinematics/robot_model.hpp"
+#include "ara/mission/drawing.hpp"
+#include "ara/sim/fault.hpp"
+#include "ara/world/world.hpp"
+
+namespace ara::inspection {
+class Segmenter;
+}
+
+namespace ara::bench {
+
+struct MissionRunOptions {
+  std::optional<Eigen::Vector3d> start;  // x, y (world) and yaw (rad) of foot A; none: the largest level member's start
+  std::optional<std::string> goal;
+  std::uint64_t seed = 1;
+  std::vector<sim::Fault> faults;
+  double as_built_m = 0.005;     // m, each member of the drawing is off the built one by up to this
+  double as_built_deg = 0.3;     // deg, and turned by up to this
+  double start_error_m = 0.005;  // m, the operator's placement error given to the executive
+  double start_error_deg = 0.5;  // deg
+  double max_sim_time_s = 900;   // s of robot time
+  double sample_rate_hz = 20;    // of the recorded truth
+  std::string out_dir;           // report.json and pictures; empty: none written
+  bool progress = false;         // a progress line on stderr
+};
+
+struct MissionSample {
+  double t = 0;
+  int mode = 0;  // mission::Mode
+  Eigen::Vector3d foot_a = Eigen::Vector3d::Zero(), foot_b = Eigen::Vector3d::Zero(), estimate = Eigen::Vector3d::Zero();
+  double gap_a_mm = 0, gap_b_mm = 0, localization_error_mm = -1;  // -1: not scored (a jump under way)
+};
+
+struct MissionRun {
+  nlohmann::json report;              // what report.json holds
+  std::vector<MissionSample> samples;
+};
+
+/// The drawing of `world`: each member as built, moved by a seeded as-built error (the markers stay
+/// where they were surveyed, on the built structure), connected.
+mission::Drawing drawing_of(const world::World& world, const core::RobotFacts& facts, double as_built_m, double as_built_deg,
+                            std::uint64_t seed);
+
+/// Runs one mission and evaluates it; writes report.json and the pictures to out_dir when set.
+MissionRun run_mission(const world::World& world, const kinematics::RobotModel& robot, const core::RobotFacts& facts,
+                       const inspection::Segmenter* segmenter, const MissionRunOptions& options);
+
+}  // namespace ara::bench

@@ -1,0 +1,144 @@
+#pragma once
+// The paper's Fig. 1 as one executive over the hal: localise (markers fused with encoder + IMU
+// odometry), perceive (the switching decision on the depth frame), mobile (a coverage lane over
+// the surface, tracked by the mixed PID through the hal, both arrays untouched, the CNN's defect
+// map on the perceived plane), inch-worm (perception's landing candidates -> landing choice and
+// RRT-Connect -> the paper's sequence through the hal, every contact confirmed by both sensors
+// before the other foot lets go), route (the members in the order planned over the drawing) and
+// safety (a fault holds the robot on touched magnets and ends the mission; nothing is released).
+// It sees the robot only through hal::Robot and the structure only through its Drawing.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+#include <Eigen/Geometry>
+#include "ara/control/coverage.hpp"
+#include "ara/control/mobile.hpp"
+#include "ara/core/camera.hpp"
+#include "ara/hal/hal.hpp"
+#include "ara/kinematics/robot_model.hpp"
+#include "ara/mission/drawing.hpp"
+#include "ara/perception/switching.hpp"
+#include "ara/planning/jump_executor.hpp"
+
+namespace ara::inspection {
+class Segmenter;
+class DefectMap;
+}
+
+namespace ara::mission {
+
+/// The executive's modes (the state machine's states, as its events report them).
+enum class Mode { start, localise, perceive, mobile, inchworm, hold, done };
+const char* to_string(Mode mode);
+
+/// How a mission ended (as the executive knows it; the evaluator adds `fell`, which it can see).
+enum class MissionStatus { completed, stuck, aborted };
+const char* to_string(MissionStatus status);
+
+struct MissionParams {
+  perception::SwitchingParams perception;
+  control::DriveParams drive;
+  control::TrackingParams tracking;
+  planning::JumpExecutionParams jump;
+  localization::LocalizerParams localizer;
+  core::CameraIntrinsics camera;           // the depth camera's (colour and depth share them)
+  double control_rate_hz = 50.0;           // wheel and odometry loop
+  double frame_every_m = 0.04;             // m of travel between camera frames while driving
+  double reach_m = 0.36;                   // m, the robot drives on until the landing is this far ahead of foot A (the paper's jump: 0.35)
+  double edge_clearance_m = 0.02;          // m, a lane ends this far before the drawn face's edge (plus the foot)
+  double settle_s = 1.0;                   // s, at the start, for the magnets to reach their modes
+  double magnet_timeout_s = 3.0;           // s, for an array to report the commanded mode
+  double marker_sigma_xy = 0.004;          // m, a marker fix's standard deviation
+  double marker_sigma_phi = 0.01;          // rad
+  double member_tolerance_m = 0.03;        // m, how far off a drawn face a perceived point may be and still be on it
+  double map_cell_m = 0.01;                // m, defect-map cell
+  double plane_tolerance_m = 0.012;        // m, a depth point this close to a perceived plane is on it (for the map)
+  double candidate_step_m = 0.05;          // m, grid of landings over a perceived plane's drawn face
+  double drawn_margin_m = 0.02;            // m, a landing or follower placement only the drawing vouches for stays this far inside its face
+  double released_gap_m = 0.006;          // m, a released array's gap when its foot's sole is on steel (the microcontroller's setting)
+  double touch_tolerance_m = 0.0003;       // m, the guarded touch-down stops with the sole this close to the steel
+  double guard_step_m = 0.003;             // m, its step while a sensor sees no steel
+  double sensor_spacing_m = 0.16;          // m, between an array's left and right distance sensors (robot.yaml's magnets.width)
+  double level_tolerance_m = 0.00015;      // m, |left - right| the guarded touch-down leaves (the array faults beyond 0.3 mm)
+  double press_m = 0.0005;                 // m, the guarded move aims this far past the steel
+  double guard_settle_s = 0.3;             // s, the arm settles this long before the sensors are read
+  double guard_max_m = 0.02;               // m, how far it may move foot B in all
+  int max_candidates = 40;                 // landings handed to the landing choice, best first
+  int max_jumps = 8;
+  int max_lanes = 16;
+  double max_sim_time_s = 900.0;           // s of robot time: the outer safety net (status aborted)
+  std::uint64_t seed = 1;                  // the planners'
+  void validate() const;
+};
+
+struct MissionEvent {
+  double t = 0.0;
+  Mode mode = Mode::start;
+  std::string what;
+};
+
+/// One member's corrosion map as the robot made it (cells in the drawing's member frame).
+struct MemberInspection {
+  int member = -1;
+  bool visited = false;
+  int frames = 0;
+  std::shared_ptr<inspection::DefectMap> map;  // null until a frame saw the member
+};
+
+struct JumpRecord {
+  double t_start = 0.0, t_end = 0.0;
+  std::string from, to;        // drawing member names ("" when unknown)
+  bool succeeded = false;
+  std::string status;          // planning::JumpExecutionStatus, or the hal step that failed
+  std::string reason;
+  Eigen::Isometry3d T_world_a_before = Eigen::Isometry3d::Identity();  // estimates
+  Eigen::Isometry3d T_world_b_landed = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_world_a_after = Eigen::Isometry3d::Identity();
+};
+
+struct MissionReport {
+  MissionStatus status = MissionStatus::stuck;
+  std::string reason;
+  std::vector<int> route;                  // drawing indices, planned order
+  std::vector<MemberInspection> members;   // one per drawing member
+  std::vector<JumpRecord> jumps;
+  std::vector<MissionEvent> events;
+  int frames = 0, marker_fixes = 0;
+  double cnn_ms = 0, perception_ms = 0, localization_ms = 0, planning_ms = 0, capture_ms = 0;  // wall time by part
+  bool fault = false;                      // a magnet fault or a lost grip held the robot
+};
+
+class Executive {
+ public:
+  /// `segmenter` may be null (no inspection). `start` is the operator's placement of foot A (the base)
+  /// on the drawing, to within what markers then correct. Throws InputError for bad parameters.
+  Executive(hal::Robot body, const kinematics::RobotModel& robot, Drawing drawing, MissionParams params,
+            const inspection::Segmenter* segmenter, const Eigen::Isometry3d& start);
+  ~Executive();
+  Executive(const Executive&) = delete;
+  Executive& operator=(const Executive&) = delete;
+
+  /// Runs the mission to its end: every member of the route visited (completed), no way on
+  /// (stuck), or a fault, a stopped body or the time limit (aborted). Never throws for what the
+  /// robot meets.
+  const MissionReport& run(std::optional<std::string> goal = std::nullopt);
+
+  /// What the executive believes now: T_world_base (foot A's sole), and its mode.
+  Eigen::Isometry3d estimate() const;
+  Mode mode() const { return mode_; }
+  const MissionReport& report() const { return report_; }
+  const Drawing& drawing() const { return drawing_; }
+
+ private:
+  struct Impl;
+  friend struct Impl;
+  std::unique_ptr<Impl> impl_;
+  Drawing drawing_;
+  Mode mode_ = Mode::start;
+  MissionReport report_;
+};
+
+}  // namespace ara::mission

@@ -1,0 +1,708 @@
+#include "ara/mission/executive.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "ara/core/error.hpp"
+#include "ara/core/validate.hpp"
+#include "ara/inspection/defect_map.hpp"
+#include "ara/inspection/segnet.hpp"
+#include "ara/kinematics/ik.hpp"
+#include "ara/localization/marker_localizer.hpp"
+
+namespace ara::mission {
+
+namespace {
+
+using control::MagnetMode;
+using control::MagnetStatus;
+using hal::Foot;
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+MagnetStatus status_for(MagnetMode mode) {
+  return mode == MagnetMode::touched ? MagnetStatus::touched : mode == MagnetMode::untouched ? MagnetStatus::untouched : MagnetStatus::released;
+}
+
+// The colour image at half resolution (2 x 2 means): the CNN's input size.
+core::RgbImage half(const core::RgbImage& im) {
+  core::RgbImage out(im.width / 2, im.height / 2);
+  for (int v = 0; v < out.height; ++v)
+    for (int u = 0; u < out.width; ++u)
+      for (int c = 0; c < 3; ++c)
+        out.px(u, v)[c] = static_cast<std::uint8_t>(
+            (im.px(2 * u, 2 * v)[c] + im.px(2 * u + 1, 2 * v)[c] + im.px(2 * u, 2 * v + 1)[c] + im.px(2 * u + 1, 2 * v + 1)[c] + 2) / 4);
+  return out;
+}
+
+core::CameraIntrinsics halved(const core::CameraIntrinsics& K) {
+  core::CameraIntrinsics h = K;
+  h.width = K.width / 2, h.height = K.height / 2;
+  h.fx = K.fx / 2, h.fy = K.fy / 2;
+  h.cx = (K.cx - 0.5) / 2, h.cy = (K.cy - 0.5) / 2;
+  return h;
+}
+
+// Moves a drawn member's mesh (base frame) so that its top face lies on the plane the robot
+// measured (point p, unit normal n, base frame): turned about the face's point nearest p so its
+// normal is n, then shifted along n onto p. The drawing's as-built error is thus corrected where
+// the robot looks: under its standing foot and at the landing it perceived.
+void register_to_plane(planning::Mesh& mesh, const Eigen::Isometry3d& T_base_member, const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
+  const Eigen::Vector3d nm = T_base_member.linear().col(2);
+  const Eigen::Vector3d o = T_base_member.translation();
+  const Eigen::Vector3d p0 = p - nm.dot(p - o) * nm;  // on the drawn face's plane
+  const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(nm, n).toRotationMatrix();
+  const Eigen::Vector3d shift = n.dot(p - p0) * n;
+  for (auto& v : mesh.vertices) v = p0 + R * (v - p0) + shift;
+}
+
+// T_footA_footB of a landing rotated by `yaw` about its normal.
+Eigen::Isometry3d yawed(const Eigen::Isometry3d& T, double yaw) { return T * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()); }
+
+}  // namespace
+
+const char* to_string(Mode m) {
+  switch (m) {
+    case Mode::start: return "start";
+    case Mode::localise: return "localise";
+    case Mode::perceive: return "perceive";
+    case Mode::mobile: return "mobile";
+    case Mode::inchworm: return "inchworm";
+    case Mode::hold: return "hold";
+    case Mode::done: return "done";
+  }
+  return "?";
+}
+
+const char* to_string(MissionStatus s) {
+  switch (s) {
+    case MissionStatus::completed: return "completed";
+    case MissionStatus::stuck: return "stuck";
+    case MissionStatus::aborted: return "aborted";
+  }
+  return "?";
+}
+
+void MissionParams::validate() const {
+  perception.validate();
+  drive.validate();
+  tracking.validate();
+  jump.validate();
+  localizer.validate();
+  camera.validate();
+  core::require_positive("mission.control_rate_hz", control_rate_hz);
+  core::require_positive("mission.frame_every_m", frame_every_m);
+  core::require_positive("mission.reach_m", reach_m);
+  core::require_non_negative("mission.edge_clearance_m", edge_clearance_m);
+  core::require_non_negative("mission.settle_s", settle_s);
+  core::require_positive("mission.magnet_timeout_s", magnet_timeout_s);
+  core::require_positive("mission.marker_sigma_xy", marker_sigma_xy);
+  core::require_positive("mission.marker_sigma_phi", marker_sigma_phi);
+  core::require_positive("mission.member_tolerance_m", member_tolerance_m);
+  core::require_positive("mission.map_cell_m", map_cell_m);
+  core::require_positive("mission.plane_tolerance_m", plane_tolerance_m);
+  core::require_positive("mission.candidate_step_m", candidate_step_m);
+  core::require_positive("mission.released_gap_m", released_gap_m);
+  core::require_positive("mission.touch_tolerance_m", touch_tolerance_m);
+  core::require_positive("mission.guard_step_m", guard_step_m);
+  core::require_positive("mission.guard_max_m", guard_max_m);
+  core::require_non_negative("mission.guard_settle_s", guard_settle_s);
+  core::require_non_negative("mission.press_m", press_m);
+  core::require_positive("mission.sensor_spacing_m", sensor_spacing_m);
+  core::require_positive("mission.level_tolerance_m", level_tolerance_m);
+  core::require_non_negative("mission.drawn_margin_m", drawn_margin_m);
+  core::require_in_range("mission.max_candidates", max_candidates, 1, 10000);
+  core::require_in_range("mission.max_jumps", max_jumps, 0, 1000);
+  core::require_in_range("mission.max_lanes", max_lanes, 1, 1000);
+  core::require_positive("mission.max_sim_time_s", max_sim_time_s);
+  if (camera.width % 2 || camera.height % 2) throw core::ParameterError(fmt::format("mission.camera: the image size {}x{} must be even (the CNN sees it halved)", camera.width, camera.height));
+}
+
+struct Executive::Impl {
+  Executive& ex;
+  hal::Robot body;
+  const kinematics::RobotModel& robot;
+  MissionParams p;
+  const inspection::Segmenter* segmenter;
+  perception::SwitchingPerception perception;
+  Eigen::Isometry3d T_world_surface = Eigen::Isometry3d::Identity();  // the plane of the odometry's Pose2
+  control::Odometry odometry;
+  bool alive = true;       // the body still runs and time is left
+  bool faulted = false;
+  perception::Decision last;  // the last switching decision
+  bool have_decision = false;
+  std::vector<Eigen::Isometry3d> member_inverse;
+  std::string candidate_note;  // what the last landing_candidates() call found and why it dropped them
+
+  Impl(Executive& e, hal::Robot b, const kinematics::RobotModel& r, MissionParams params, const inspection::Segmenter* s,
+       const Eigen::Isometry3d& start)
+      : ex(e), body(b), robot(r), p(std::move(params)), segmenter(s), perception(p.perception), odometry(p.drive, {}) {
+    if (!body.clock || !body.drive || !body.imu || !body.magnets || !body.arm || !body.camera)
+      throw core::InputError("mission: the robot's body lacks a part (clock, drive, imu, magnets, arm and camera are all needed)");
+    rebase(start);
+    for (const auto& m : ex.drawing_.members) member_inverse.push_back(m.T_world_member.inverse());
+  }
+
+  MissionReport& report() { return ex.report_; }
+  double now() const { return body.clock->now_s(); }
+  void event(const std::string& what) { report().events.push_back({now(), ex.mode_, what}); }
+  void enter(Mode m, const std::string& what) {
+    ex.mode_ = m;
+    event(what);
+  }
+
+  // ---- time and safety ----
+  bool wait_until(double t) {
+    if (!alive) return false;
+    if (!body.clock->wait_until(std::min(t, p.max_sim_time_s))) {
+      alive = false;
+      report().reason = "the robot's body stopped";
+      return false;
+    }
+    if (now() >= p.max_sim_time_s - 1e-9) {
+      alive = false;
+      report().reason = fmt::format("the mission's time limit ({:.0f} s of robot time) ran out", p.max_sim_time_s);
+      return false;
+    }
+    return true;
+  }
+  bool wait(double dt) { return wait_until(now() + dt); }
+  // A magnet fault anywhere: hold (wheels stopped, both arrays touched) and end.
+  bool magnets_healthy() {
+    for (Foot f : {Foot::a, Foot::b}) {
+      const hal::MagnetReading r = body.magnets->read(f);
+      if (r.status == MagnetStatus::fault) {
+        hold(fmt::format("{} magnets report {}", hal::to_string(f), control::to_string(r.fault)));
+        return false;
+      }
+    }
+    return true;
+  }
+  void hold(const std::string& why) {
+    if (faulted) return;
+    faulted = true;
+    report().fault = true;
+    body.drive->command(Foot::a, 0, 0);
+    body.drive->command(Foot::b, 0, 0);
+    body.magnets->command(Foot::a, MagnetMode::touched);
+    body.magnets->command(Foot::b, MagnetMode::touched);
+    enter(Mode::hold, "safe hold: " + why + "; both arrays commanded touched, nothing released");
+    report().reason = "held after a fault: " + why;
+  }
+
+  // ---- localisation ----
+  Eigen::Isometry3d estimate() const {
+    const control::Pose2 q = odometry.pose();
+    return T_world_surface * Eigen::Translation3d(q.x, q.y, 0.0) * Eigen::AngleAxisd(q.phi, Eigen::Vector3d::UnitZ());
+  }
+  void rebase(const Eigen::Isometry3d& T_world_base) {
+    T_world_surface = T_world_base;
+    odometry = control::Odometry(p.drive, {});
+    const hal::WheelTicks k = body.drive->ticks(Foot::a);
+    odometry.set_ticks(static_cast<long>(k.left), static_cast<long>(k.right));
+  }
+  void odometry_step(double dt) {
+    const hal::WheelTicks k = body.drive->ticks(Foot::a);
+    odometry.update(static_cast<long>(k.left), static_cast<long>(k.right), body.imu->read().angular_rate.z(), dt);
+  }
+  void marker_fix(const core::RgbImage& rgb, const Eigen::Isometry3d& T_base_camera) {
+    if (ex.drawing_.markers.markers.empty()) return;
+    const auto t0 = Clock::now();
+    const localization::Localization loc = localization::localize(rgb, p.camera, ex.drawing_.markers, T_base_camera, p.localizer);
+    report().localization_ms += ms_since(t0);
+    if (loc.status != localization::LocalizationStatus::ok) return;
+    // The fix in the odometry's plane: its in-plane position and heading.
+    const Eigen::Isometry3d T = T_world_surface.inverse() * loc.T_world_base;
+    const Eigen::Vector3d x = T.linear().col(0);
+    const control::Pose2 z{T.translation().x(), T.translation().y(), std::atan2(x.y(), x.x())};
+    const control::Pose2 before = odometry.pose();
+    odometry.correct(z, p.marker_sigma_xy, p.marker_sigma_phi);
+    if (report().marker_fixes++ == 0 || std::hypot(z.x - before.x, z.y - before.y) > 0.01)
+      event(fmt::format("marker fix: {:.1f} mm from the odometry", 1e3 * std::hypot(z.x - before.x, z.y - before.y)));
+  }
+
+  // ---- one camera frame: localise, perceive, inspect ----
+  const perception::Decision& look() {
+    auto t0 = Clock::now();
+    const hal::DepthFrame f = body.camera->capture();
+    report().capture_ms += ms_since(t0);
+    ++report().frames;
+    marker_fix(f.rgb, f.T_base_camera);
+    t0 = Clock::now();
+    last = perception.perceive(f.cloud, f.T_base_camera);
+    have_decision = true;
+    report().perception_ms += ms_since(t0);
+    inspect(f);
+    return last;
+  }
+
+  // The CNN's defect mask laid on each drawn member the frame sees: pixels whose depth point lies on a
+  // perceived plane and, through the estimate, on that member's drawn face.
+  void inspect(const hal::DepthFrame& f) {
+    if (!segmenter || f.cloud.width != p.camera.width || f.cloud.height != p.camera.height) return;
+    const auto t0 = Clock::now();
+    const core::CameraIntrinsics K = halved(p.camera);
+    const Eigen::Isometry3d T_world_camera = estimate() * f.T_base_camera;
+    const std::vector<perception::Surface>& planes = perception.surfaces();
+    const int n_members = static_cast<int>(ex.drawing_.members.size());
+    std::vector<inspection::Mask> on(n_members);
+    std::vector<int> hits(n_members, 0);
+    for (int v = 0; v < K.height; ++v)
+      for (int u = 0; u < K.width; ++u) {
+        const Eigen::Vector3d pc = f.cloud.at(2 * u, 2 * v).cast<double>();
+        if (!pc.allFinite()) continue;
+        bool on_plane = false;
+        for (const auto& s : planes)
+          if (std::abs(s.normal.dot(pc - s.centroid)) < p.plane_tolerance_m) {
+            on_plane = true;
+            break;
+          }
+        if (!on_plane) continue;
+        const int m = member_at(ex.drawing_, T_world_camera * pc, p.member_tolerance_m);
+        if (m < 0) continue;
+        if (on[m].data.empty()) on[m] = inspection::Mask(K.width, K.height);
+        on[m].at(u, v) = 255;
+        ++hits[m];
+      }
+    std::optional<inspection::Mask> defect;
+    for (int m = 0; m < n_members; ++m) {
+      if (hits[m] < 200) continue;
+      if (!defect) defect = segmenter->segment(half(f.rgb));
+      MemberInspection& mi = report().members[m];
+      if (!mi.map) {
+        const DrawnMember& dm = ex.drawing_.members[m];
+        Eigen::AlignedBox2d box;
+        for (const auto& q : dm.face.outline) box.extend(q);
+        inspection::SurfaceGrid g;
+        g.T_world_surface = dm.T_world_member;
+        g.cell = p.map_cell_m;
+        g.origin = box.min();
+        g.cols = std::max(1, static_cast<int>(std::ceil(box.sizes().x() / g.cell)));
+        g.rows = std::max(1, static_cast<int>(std::ceil(box.sizes().y() / g.cell)));
+        mi.map = std::make_shared<inspection::DefectMap>(g);
+      }
+      mi.map->add(*defect, K, T_world_camera, &on[m]);
+      ++mi.frames;
+    }
+    report().cnn_ms += ms_since(t0);
+  }
+
+  // ---- the hal steps of a jump ----
+  bool magnet(Foot f, MagnetMode mode) {
+    body.magnets->command(f, mode);
+    const MagnetStatus want = status_for(mode);
+    const double end = now() + p.magnet_timeout_s;
+    while (alive) {
+      const hal::MagnetReading r = body.magnets->read(f);
+      if (r.status == want) return true;
+      if (r.status == MagnetStatus::fault) {
+        hold(fmt::format("{} magnets: {} (sensors {:.1f} / {:.1f} mm)", hal::to_string(f), control::to_string(r.fault), 1e3 * r.gaps.gap_left_m,
+                         1e3 * r.gaps.gap_right_m));
+        return false;
+      }
+      if (now() >= end) {
+        event(fmt::format("{} magnets did not reach {} within {:.1f} s (status {})", hal::to_string(f), control::to_string(mode),
+                          p.magnet_timeout_s, control::to_string(r.status)));
+        return false;
+      }
+      wait(0.01);
+    }
+    return false;
+  }
+  bool follow(const std::string& name, const planning::TimedTrajectory& t) {
+    body.arm->follow({t.t, t.q});
+    const double end = now() + (t.t.empty() ? 0.0 : t.t.back()) + 3.0;
+    while (alive && body.arm->moving()) {
+      if (now() >= end) {
+        event(fmt::format("the arm did not finish {} in time", name));
+        return false;
+      }
+      if (!wait(0.01) || !magnets_healthy()) return false;
+    }
+    return alive;
+  }
+  // The plan puts the swing foot on the plane as perceived and localised; the last millimetres and the
+  // last tenths of a degree come from its own two distance sensors (a guarded move): while they read
+  // its sole off the steel or tilted (left and right differ), the foot is moved along its normal by
+  // what they read and turned about its x axis by their difference over their spacing, within
+  // guard_max_m in all; then its array is lowered.
+  void guarded_touchdown(Foot swing) {
+    const kinematics::SerialChain& chain = swing == Foot::b ? robot.a_to_b : robot.b_to_a;
+    const kinematics::IkSolver ik(chain);
+    double moved = 0.0;
+    wait(p.guard_settle_s);
+    for (int k = 0; k < 8 && alive; ++k) {
+      const hal::MagnetReading r = body.magnets->read(swing);
+      const double l = r.gaps.gap_left_m, rr = r.gaps.gap_right_m;
+      const bool both = std::isfinite(l) && std::isfinite(rr);
+      const double off = both ? 0.5 * (l + rr) - p.released_gap_m : p.guard_step_m;  // sole above the steel (m)
+      const double tilt = both ? std::atan2(l - rr, p.sensor_spacing_m) : 0.0;       // rad, left side higher
+      if (both && off <= p.touch_tolerance_m && std::abs(l - rr) <= p.level_tolerance_m && (k > 0 || off <= 0.0)) {
+        if (k > 0) event(fmt::format("guarded touch-down of {}: moved {:.1f} mm along its normal, levelled to {:.2f} mm", hal::to_string(swing),
+                                     1e3 * moved, 1e3 * (l - rr)));
+        return;
+      }
+      // A little past the steel (press_m): the sole then rests on it under the arm's force, as a
+      // planned landing does, and the array's face can reach the steel.
+      const double step = std::clamp(off + p.press_m, 0.0, std::max(0.0, p.guard_max_m - moved));
+      const kinematics::JointVector q = body.arm->joint_angles();
+      const Eigen::Isometry3d T = chain.forward(q) * Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitX()) * Eigen::Translation3d(0, 0, -step);
+      const kinematics::IkResult sol = ik.solve(T, q);
+      if (sol.status != kinematics::IkStatus::ok) break;
+      body.arm->set_target(sol.q);
+      const double end = now() + 2.0;
+      while (alive && body.arm->moving() && now() < end) wait(0.01);
+      wait(p.guard_settle_s);
+      moved += step;
+      if (moved >= p.guard_max_m && step == 0.0 && std::abs(tilt) < 1e-4) break;
+    }
+    const hal::MagnetReading r = body.magnets->read(swing);
+    event(fmt::format("guarded touch-down of {}: its sensors still read {:.2f} / {:.2f} mm after moving {:.1f} mm", hal::to_string(swing),
+                      1e3 * r.gaps.gap_left_m, 1e3 * r.gaps.gap_right_m, 1e3 * moved));
+  }
+
+  static planning::TimedTrajectory reversed(const planning::TimedTrajectory& t) {
+    planning::TimedTrajectory r;
+    const double T = t.t.empty() ? 0.0 : t.t.back();
+    for (std::size_t i = t.t.size(); i-- > 0;) r.t.push_back(T - t.t[i]), r.q.push_back(t.q[i]);
+    return r;
+  }
+
+  // True when a footprint at T_world_foot lies on member m's drawn face (nine points within tolerance).
+  bool footprint_on(int m, const Eigen::Isometry3d& T_world_foot, double margin = 0.0) const {
+    const DrawnMember& dm = ex.drawing_.members[m];
+    const double hl = 0.5 * p.jump.footprint_length + margin, hw = 0.5 * p.jump.footprint_width + margin;
+    for (double a : {-1.0, 0.0, 1.0})
+      for (double b : {-1.0, 0.0, 1.0}) {
+        const Eigen::Vector3d q = member_inverse[m] * (T_world_foot * Eigen::Vector3d(a * hl, b * hw, 0));
+        if (std::abs(q.z()) > p.member_tolerance_m || !dm.face.contains(q.head<2>())) return false;
+      }
+    return true;
+  }
+
+  // Landings for foot B on `target` (drawing index), in the world frame (T_world_footB) so that they
+  // hold after the robot moves closer, best first. First perception's supported placements on that
+  // member (Algorithm 2 and ours), each at four yaws about its normal; then, because the camera looks
+  // down ahead and sees little of a wall, placements on the perceived plane of that member over the
+  // rest of its drawn face (the plane measured, its extent from the drawing: the contact check of both
+  // sensors confirms them on landing). Each must leave the follower's footprint on the member; those
+  // taking the follower farthest from where foot A stands (progress) come first.
+  std::vector<planning::LandingCandidate> landing_candidates(int target) {
+    const Eigen::Isometry3d T_world_base = estimate();
+    std::vector<perception::Landing> seen;
+    if (last.target) seen.push_back(*last.target);
+    for (const auto& c : last.candidates) seen.push_back(c);
+    struct Scored {
+      Eigen::Isometry3d T_world_b;
+      double score;
+    };
+    std::vector<Scored> from_perception, from_drawing;
+    int off = 0, no_follower = 0;
+    const Eigen::Isometry3d follower = p.jump.mobile.inverse();
+    // Placements only the drawing vouches for keep drawn_margin_m from its edges (as-built and
+    // localisation errors); perception's own were checked against the points it saw.
+    auto consider = [&](const Eigen::Isometry3d& T_world_b, std::vector<Scored>& into) {
+      const double margin = &into == &from_drawing ? p.drawn_margin_m : 0.0;
+      if (!footprint_on(target, T_world_b, margin)) return ++off, void();
+      const Eigen::Isometry3d T_world_follower = T_world_b * follower;
+      if (!footprint_on(target, T_world_follower, p.drawn_margin_m)) return ++no_follower, void();
+      into.push_back({T_world_b, (T_world_follower.translation() - T_world_base.translation()).norm()});
+    };
+    std::optional<Eigen::Isometry3d> plane;  // a point and normal (z) of the target's perceived plane, world
+    for (const auto& l : seen) {
+      const Eigen::Isometry3d T_world_l = T_world_base * l.pose;
+      if (member_at(ex.drawing_, T_world_l.translation(), p.member_tolerance_m) != target) continue;
+      if (!plane) plane = T_world_l;
+      for (int k = 0; k < 4; ++k) consider(yawed(T_world_l, k * std::numbers::pi / 2), from_perception);
+    }
+    if (!plane)
+      for (const auto& sr : last.surfaces) {
+        const Eigen::Vector3d c = T_world_base * sr.centroid;
+        if (member_at(ex.drawing_, c, p.member_tolerance_m) != target) continue;
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), T_world_base.linear() * sr.normal).toRotationMatrix();
+        T.translation() = c;
+        plane = T;
+        break;
+      }
+    if (plane) {
+      // The drawn member moved onto the perceived plane, then a grid of placements over its face.
+      const DrawnMember& dm = ex.drawing_.members[target];
+      Eigen::Isometry3d T_reg = dm.T_world_member;
+      const Eigen::Vector3d n = plane->linear().col(2), nm = dm.T_world_member.linear().col(2);
+      const Eigen::Vector3d p0 = plane->translation() - nm.dot(plane->translation() - dm.T_world_member.translation()) * nm;
+      T_reg.linear() = Eigen::Quaterniond::FromTwoVectors(nm, n).toRotationMatrix() * dm.T_world_member.linear();
+      T_reg.translation() = p0 + Eigen::Quaterniond::FromTwoVectors(nm, n).toRotationMatrix() * (dm.T_world_member.translation() - p0) +
+                            n.dot(plane->translation() - p0) * n;
+      Eigen::AlignedBox2d box;
+      for (const auto& v : dm.face.outline) box.extend(v);
+      for (double u = box.min().x(); u <= box.max().x(); u += p.candidate_step_m)
+        for (double v = box.min().y(); v <= box.max().y(); v += p.candidate_step_m)
+          for (int k = 0; k < 4; ++k)
+            consider(T_reg * Eigen::Translation3d(u, v, 0) * Eigen::AngleAxisd(k * std::numbers::pi / 2, Eigen::Vector3d::UnitZ()), from_drawing);
+    }
+    auto by_progress = [](const Scored& a, const Scored& b) { return a.score > b.score; };
+    std::stable_sort(from_perception.begin(), from_perception.end(), by_progress);
+    std::stable_sort(from_drawing.begin(), from_drawing.end(), by_progress);
+    candidate_note = fmt::format("{} placements seen, {} on '{}' kept; {} more on its perceived plane over the drawn face; {} off the face, {} "
+                                 "leave no room for the follower{}",
+                                 seen.size(), from_perception.size(), ex.drawing_.members[target].name, from_drawing.size(), off, no_follower,
+                                 plane ? "" : "; its plane is not in view");
+    std::vector<planning::LandingCandidate> out;
+    for (const auto* list : {&from_perception, &from_drawing})
+      for (const auto& c : *list)
+        if (static_cast<int>(out.size()) < p.max_candidates) out.push_back({c.T_world_b, ex.drawing_.members[target].name});
+    return out;
+  }
+
+  // One inch-worm jump onto `target_member` through the hal. Returns true when the robot stands in
+  // the mobile configuration on the new member; a failed contact retreats and re-plans without that
+  // candidate; nothing is released before the other foot reports touched.
+  bool jump(int from_member, int target_member, std::vector<planning::LandingCandidate> world_candidates) {
+    enter(Mode::inchworm, fmt::format("inch-worm towards '{}'", ex.drawing_.members[target_member].name));
+    JumpRecord rec;
+    rec.t_start = now();
+    rec.from = from_member >= 0 ? ex.drawing_.members[from_member].name : "";
+    rec.to = ex.drawing_.members[target_member].name;
+    rec.T_world_a_before = estimate();
+    std::vector<planning::LandingCandidate> candidates;
+    for (const auto& c : world_candidates) candidates.push_back({estimate().inverse() * c.pose, c.surface});
+    auto finish = [&](bool ok, const std::string& status, const std::string& reason) {
+      rec.succeeded = ok;
+      rec.status = status;
+      rec.reason = reason;
+      rec.t_end = now();
+      report().jumps.push_back(rec);
+      if (!ok) event("jump failed: " + reason);
+      return ok;
+    };
+    const std::string standing = from_member >= 0 ? ex.drawing_.members[from_member].name : "";
+    for (int attempt = 0; attempt <= p.jump.max_retries && alive && !faulted; ++attempt) {
+      if (candidates.empty()) return finish(false, "no_landing", fmt::format("no landing candidate on '{}' in view ({})", rec.to, candidate_note));
+      const auto t0 = Clock::now();
+      std::vector<planning::Mesh> env = environment_in(ex.drawing_, estimate());
+      const Eigen::Isometry3d T_base_world = estimate().inverse();
+      if (from_member >= 0)
+        register_to_plane(env[from_member], T_base_world * ex.drawing_.members[from_member].T_world_member, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+      register_to_plane(env[target_member], T_base_world * ex.drawing_.members[target_member].T_world_member, candidates.front().pose.translation(),
+                        candidates.front().pose.linear().col(2));
+      const planning::JumpExecution plan = planning::execute_jump(robot, env, standing, candidates, p.jump, {}, p.seed + attempt);
+      report().planning_ms += ms_since(t0);
+      if (!plan) {
+        std::string why = plan.report.empty() ? plan.landing.reason : plan.report;
+        return finish(false, planning::to_string(plan.status), "the jump could not be planned: " + why);
+      }
+      auto segment = [&](const std::string& name) -> const planning::TimedTrajectory* {
+        for (const auto& s : plan.segments)
+          if (s.name == name) return &s.trajectory;
+        return nullptr;
+      };
+      const planning::TimedTrajectory *conv = segment("to_convenient"), *to = segment("to_target"), *approach = segment("approach"),
+                                      *follower = segment("follower");
+      if (!conv || !to || !approach || !follower) return finish(false, "no_plan", "the jump's plan lacks a segment");
+      event(fmt::format("planned: candidate {} of {} on '{}' ({:.0f} ms)", plan.landed, candidates.size(), candidates[plan.landed].surface,
+                        ms_since(t0)));
+      // Touch the standing array; only then release the swing foot.
+      if (!magnet(Foot::a, MagnetMode::touched)) return finish(false, "standing_not_touched", "foot A's array did not report touched");
+      if (!magnet(Foot::b, MagnetMode::released)) return finish(false, "swing_not_released", "foot B's array did not lift");
+      if (!follow("to_convenient", *conv) || !follow("to_target", *to) || !follow("approach", *approach))
+        return finish(false, "motion", faulted ? report().reason : "the arm did not complete the landing motion");
+      guarded_touchdown(Foot::b);
+      const kinematics::JointVector q_land = body.arm->joint_angles();
+      if (!magnet(Foot::b, MagnetMode::touched)) {
+        if (faulted || !alive) return finish(false, "contact", "foot B's contact failed: " + report().reason);
+        // Contact not confirmed by both sensors: lift it, go back the way it came, re-plan without it.
+        event("foot B's contact not confirmed: retreating to the mobile configuration");
+        if (!magnet(Foot::b, MagnetMode::released) || !follow("retreat", reversed(*approach)) || !follow("retreat", reversed(*to)) ||
+            !follow("retreat", reversed(*conv)) || !magnet(Foot::b, MagnetMode::untouched))
+          return finish(false, "retreat", "the retreat after a failed contact did not complete");
+        candidates.erase(candidates.begin() + plan.landed);
+        continue;
+      }
+      rec.T_world_b_landed = estimate() * robot.a_to_b.forward(q_land);
+      event("foot B touched: both sensors confirm the contact");
+      if (!magnet(Foot::a, MagnetMode::released)) return finish(false, "standing_not_released", "foot A's array did not lift");
+      if (!follow("follower", *follower)) return finish(false, "motion", "the follower did not complete");
+      guarded_touchdown(Foot::a);
+      if (!magnet(Foot::a, MagnetMode::touched)) return finish(false, "contact", "foot A's contact after the follower failed");
+      const kinematics::JointVector q_follow = body.arm->joint_angles();
+      const Eigen::Isometry3d T_world_a = rec.T_world_b_landed * robot.b_to_a.forward(q_follow);
+      if (!magnet(Foot::a, MagnetMode::untouched) || !magnet(Foot::b, MagnetMode::untouched))
+        return finish(false, "to_mobile", "the arrays did not return to untouched");
+      rebase(T_world_a);
+      rec.T_world_a_after = T_world_a;
+      return finish(true, "jumped", "");
+    }
+    return finish(false, faulted ? "fault_hold" : "retries", faulted ? report().reason : "every retry failed");
+  }
+
+  // ---- mobile: one straight lane along the heading, to the drawn face's end or the perceived edge ----
+  double lane_length(int member) const {
+    const DrawnMember& m = ex.drawing_.members[member];
+    const Eigen::Isometry3d T = member_inverse[member] * estimate();
+    const Eigen::Vector2d o = T.translation().head<2>(), x = T.linear().col(0).head<2>().normalized(), y(-x.y(), x.x());
+    const double half_l = 0.5 * p.jump.footprint_length + p.edge_clearance_m, half_w = 0.5 * p.jump.footprint_width;
+    double s = 0.0;
+    for (double t = 0.005; t < 5.0; t += 0.005) {
+      const Eigen::Vector2d c = o + t * x;
+      bool ok = true;
+      for (double a : {-1.0, 0.0, 1.0})
+        for (double b : {-1.0, 0.0, 1.0}) ok = ok && m.face.contains(c + a * half_l * x + b * half_w * y);
+      if (!ok) break;
+      s = t;
+    }
+    return s;
+  }
+
+  // Drives straight ahead by up to `distance` (m, within the drawn face), a frame every frame_every_m;
+  // with `watch_edge`, stops at the first frame whose decision is not mobile (the surface ends ahead).
+  bool drive_straight(int member, double distance, bool watch_edge, const std::string& why) {
+    const double length = std::min(distance, lane_length(member));
+    if (length < 0.02) {
+      event(fmt::format("no room to drive on '{}' ahead ({:.0f} mm)", ex.drawing_.members[member].name, 1e3 * std::max(0.0, length)));
+      return true;
+    }
+    enter(Mode::mobile, fmt::format("{} of {:.2f} m on '{}', arrays untouched", why, length, ex.drawing_.members[member].name));
+    const control::Pose2 q0 = odometry.pose();
+    std::vector<Eigen::Vector2d> pts;
+    for (double s = 0; s <= length + 1e-9; s += 0.005) pts.emplace_back(q0.x + s * std::cos(q0.phi), q0.y + s * std::sin(q0.phi));
+    if (pts.size() < 2) return true;
+    const control::Path path(pts);
+    control::TrackingController ctl(path, control::Tracker::mixed_pid, p.tracking, p.drive);
+    const double dt = 1.0 / p.control_rate_hz, t0 = now();
+    control::Pose2 at_frame = q0;
+    const double per_wheel = 1.0 / p.drive.wheel_radius;
+    bool edge = false;
+    while (alive && !faulted) {
+      if (!wait(dt)) break;
+      odometry_step(dt);
+      if (!magnets_healthy()) break;
+      const control::Pose2 q = odometry.pose();
+      if (ctl.done(q, now() - t0) || now() - t0 > p.tracking.timeout_s) break;
+      double vl = 0, vr = 0;
+      ctl.step(q, now() - t0, dt, vl, vr);
+      body.drive->command(Foot::a, vl * per_wheel, vr * per_wheel);
+      body.drive->command(Foot::b, -vr * per_wheel, -vl * per_wheel);  // foot B faces backwards: its left wheel is on our right
+      if (std::hypot(q.x - at_frame.x, q.y - at_frame.y) >= p.frame_every_m) {
+        at_frame = q;
+        if (look().mode != perception::Mode::mobile && watch_edge) {
+          edge = true;
+          break;
+        }
+      }
+    }
+    body.drive->command(Foot::a, 0, 0);
+    body.drive->command(Foot::b, 0, 0);
+    const control::Pose2 q = odometry.pose();
+    if (alive && !faulted) {
+      wait(0.5);
+      odometry_step(0.5);
+      event(fmt::format("{} ended after {:.3f} m ({})", why, std::hypot(q.x - q0.x, q.y - q0.y),
+                        edge ? "perception: the standing surface ends ahead" : "its end"));
+    }
+    return alive && !faulted;
+  }
+
+  void run(std::optional<std::string> goal) {
+    const auto n = ex.drawing_.members.size();
+    report().members.assign(n, {});
+    for (std::size_t i = 0; i < n; ++i) report().members[i].member = static_cast<int>(i);
+    enter(Mode::start, "arrays untouched, settling");
+    body.magnets->command(Foot::a, MagnetMode::untouched);
+    body.magnets->command(Foot::b, MagnetMode::untouched);
+    if (!wait(p.settle_s) || !magnets_healthy()) return end(MissionStatus::aborted);
+    rebase(estimate());
+    enter(Mode::localise, "first frame: markers, switching decision, inspection");
+    look();
+    int current = member_at(ex.drawing_, estimate().translation(), p.member_tolerance_m);
+    if (current < 0) {
+      report().reason = "the start is not on any drawn member";
+      return end(MissionStatus::aborted);
+    }
+    std::optional<int> goal_index;
+    if (goal) {
+      goal_index = ex.drawing_.find(*goal);
+      if (*goal_index < 0) {
+        report().reason = fmt::format("the goal '{}' is not a member of the drawing", *goal);
+        return end(MissionStatus::aborted);
+      }
+    }
+    report().route = plan_route(ex.drawing_, current, goal_index);
+    std::string route_text;
+    for (int i : report().route) route_text += (route_text.empty() ? "" : " -> ") + ex.drawing_.members[i].name;
+    event("route: " + route_text);
+    if (goal_index && report().route.empty()) {
+      report().reason = fmt::format("the goal '{}' cannot be reached over the drawing's links", *goal);
+      return end(MissionStatus::stuck);
+    }
+    std::size_t next = 1;
+    for (int jumps = 0; alive && !faulted; ++jumps) {
+      report().members[current].visited = true;
+      if (!drive_straight(current, 1e9, true, "lane")) break;
+      enter(Mode::perceive, "at the lane's end: a fresh frame");
+      look();
+      while (next < report().route.size() && report().members[report().route[next]].visited) ++next;
+      if (next >= report().route.size()) {
+        enter(Mode::done, "every member of the route visited");
+        return end(MissionStatus::completed);
+      }
+      if (jumps >= p.max_jumps) {
+        report().reason = fmt::format("the jump limit ({}) is reached", p.max_jumps);
+        return end(MissionStatus::stuck);
+      }
+      const int target = report().route[next];
+      // The landings seen from here, kept in the world; then closer, until the best is within reach
+      // (the camera, looking down ahead, cannot see a landing that close).
+      const std::vector<planning::LandingCandidate> found = landing_candidates(target);
+      if (!found.empty()) {
+        const double ahead = (estimate().inverse() * found.front().pose).translation().x();
+        if (ahead > p.reach_m + 0.01 && !drive_straight(current, ahead - p.reach_m, false, "approach")) break;
+      }
+      if (!jump(current, target, found)) {
+        if (faulted || !alive) break;
+        report().reason = report().jumps.back().reason;
+        return end(MissionStatus::stuck);
+      }
+      current = target;
+      enter(Mode::localise, fmt::format("on '{}': first frame", ex.drawing_.members[current].name));
+      look();
+    }
+    return end(MissionStatus::aborted);
+  }
+
+  void end(MissionStatus s) {
+    report().status = s;
+    if (!faulted) {
+      body.drive->command(Foot::a, 0, 0);
+      body.drive->command(Foot::b, 0, 0);
+    }
+    if (ex.mode_ != Mode::hold) ex.mode_ = Mode::done;
+    event(fmt::format("mission {}{}", to_string(s), report().reason.empty() ? "" : ": " + report().reason));
+  }
+};
+
+Executive::Executive(hal::Robot body, const kinematics::RobotModel& robot, Drawing drawing, MissionParams params,
+                     const inspection::Segmenter* segmenter, const Eigen::Isometry3d& start)
+    : drawing_(std::move(drawing)) {
+  params.validate();
+  if (drawing_.links.size() != drawing_.members.size()) throw core::InputError("mission: the drawing is not connected (call connect())");
+  impl_ = std::make_unique<Impl>(*this, body, robot, std::move(params), segmenter, start);
+}
+
+Executive::~Executive() = default;
+
+const MissionReport& Executive::run(std::optional<std::string> goal) {
+  report_ = {};
+  impl_->run(std::move(goal));
+  return report_;
+}
+
+Eigen::Isometry3d Executive::estimate() const { return impl_->estimate(); }
+
+}  // namespace ara::mission
