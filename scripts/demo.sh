@@ -1,10 +1,16 @@
 #!/usr/bin/env bash
-# The README's main job on the embedded default data: renders every named view of every world in
-# worlds/ with the simulated RGB-D camera and writes the clouds, colour images and labels to out/demo/.
+# The README's main job on the embedded default data: the autonomous mission (ara mission) on each
+# default world, its report and pictures in out/mission/<world>/; then each part on its own: renders
+# of every named view, the switching decisions, a planned jump, the physics scenarios, inspection.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ara="${ARA_BUILD_DIR:-build}/bin/ara"
+for world in worlds/*.yaml; do
+  name=$(basename "$world" .yaml)
+  echo "== mission on $name" >&2
+  "$ara" mission --world "$world" --out "out/mission/$name"
+done
 out=out/demo
 mkdir -p "$out"
 for world in worlds/*.yaml; do
@@ -38,4 +44,4 @@ echo "== inspection: segmenting the robot's view, defect maps per member" >&2
 for world in worlds/*.yaml; do
   "$ara" defect-map --world "$world" --out "$out/defect_maps/$(basename "$world" .yaml)"
 done
-echo "demo: wrote $(ls "$out" | wc -l) files to $out/"
+echo "demo: the missions in out/mission/, and $(ls "$out" | wc -l) files of the parts in $out/"

@@ -23,3 +23,4 @@ ara_test(sim SOURCES sim/test_sim.cpp DEPS ara::world)
 add_test(NAME determinism_under_load
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_determinism.sh $<TARGET_FILE:ara> $<TARGET_FILE:test_planning> ${PROJECT_SOURCE_DIR})
 set_tests_properties(determinism_under_load PROPERTIES RUN_SERIAL TRUE)
+ara_test(mission SOURCES mission/test_mission.cpp DEPS ara_bench_mission ara::inspection ara::world ara::sim)

@@ -13,11 +13,12 @@ shapes:
     corrosion: {seed: 21, coverage: 0.2}
   - type: plate
     name: lower_plate
-    pose: {xyz: [0.92, 0.0, -0.07], rpy: [0, 0, 0]}   # x in [0.62, 1.22], 7 cm below the deck
-    size: [0.6, 0.45]
+    # 0.8 m long: the 0.58 m long robot stands on it whole, both feet clear of the bolt group.
+    pose: {xyz: [1.02, 0.0, -0.07], rpy: [0, 0, 0]}   # x in [0.62, 1.42], 7 cm below the deck
+    size: [0.8, 0.45]
     thickness: 0.02
     bolt_holes:
-      - {centre: [0.18, 0.0], rows: 3, cols: 2, pitch: 0.08, diameter: 0.024}
+      - {centre: [0.08, 0.0], rows: 3, cols: 2, pitch: 0.08, diameter: 0.024}
     corrosion: {seed: 22, coverage: 0.35}
   - type: stiffener
     name: stiffener_left

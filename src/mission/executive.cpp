@@ -110,10 +110,9 @@ void MissionParams::validate() const {
   core::require_positive("mission.candidate_step_m", candidate_step_m);
   core::require_positive("mission.released_gap_m", released_gap_m);
   core::require_positive("mission.touch_tolerance_m", touch_tolerance_m);
-  core::require_positive("mission.guard_step_m", guard_step_m);
   core::require_positive("mission.guard_max_m", guard_max_m);
   core::require_non_negative("mission.guard_settle_s", guard_settle_s);
-  core::require_non_negative("mission.press_m", press_m);
+  core::require_non_negative("mission.standoff_m", standoff_m);
   core::require_positive("mission.sensor_spacing_m", sensor_spacing_m);
   core::require_positive("mission.level_tolerance_m", level_tolerance_m);
   core::require_non_negative("mission.drawn_margin_m", drawn_margin_m);
@@ -178,11 +177,15 @@ struct Executive::Impl {
     for (Foot f : {Foot::a, Foot::b}) {
       const hal::MagnetReading r = body.magnets->read(f);
       if (r.status == MagnetStatus::fault) {
-        hold(fmt::format("{} magnets report {}", hal::to_string(f), control::to_string(r.fault)));
+        hold(fault_text(f, r));
         return false;
       }
     }
     return true;
+  }
+  static std::string fault_text(Foot f, const hal::MagnetReading& r) {
+    return fmt::format("{} magnets: {} (sensors {:.1f} / {:.1f} mm)", hal::to_string(f), control::to_string(r.fault), 1e3 * r.gaps.gap_left_m,
+                       1e3 * r.gaps.gap_right_m);
   }
   void hold(const std::string& why) {
     if (faulted) return;
@@ -302,8 +305,7 @@ struct Executive::Impl {
       const hal::MagnetReading r = body.magnets->read(f);
       if (r.status == want) return true;
       if (r.status == MagnetStatus::fault) {
-        hold(fmt::format("{} magnets: {} (sensors {:.1f} / {:.1f} mm)", hal::to_string(f), control::to_string(r.fault), 1e3 * r.gaps.gap_left_m,
-                         1e3 * r.gaps.gap_right_m));
+        hold(fault_text(f, r));
         return false;
       }
       if (now() >= end) {
@@ -341,16 +343,19 @@ struct Executive::Impl {
       const hal::MagnetReading r = body.magnets->read(swing);
       const double l = r.gaps.gap_left_m, rr = r.gaps.gap_right_m;
       const bool both = std::isfinite(l) && std::isfinite(rr);
-      const double off = both ? 0.5 * (l + rr) - p.released_gap_m : p.guard_step_m;  // sole above the steel (m)
-      const double tilt = both ? std::atan2(l - rr, p.sensor_spacing_m) : 0.0;       // rad, left side higher
-      if (both && off <= p.touch_tolerance_m && std::abs(l - rr) <= p.level_tolerance_m && (k > 0 || off <= 0.0)) {
+      // A sensor that sees no steel: the foot is off its landing or tilted beyond what the sensors can
+      // measure; moving it blindly could strike the foot's body on the steel, so it stays.
+      if (!both) break;
+      const double off = 0.5 * (l + rr) - p.released_gap_m;  // sole above the steel (m)
+      const double tilt = std::atan2(l - rr, p.sensor_spacing_m);  // rad, left side higher
+      if (off <= p.touch_tolerance_m && std::abs(l - rr) <= p.level_tolerance_m && (k > 0 || off <= 0.0)) {
         if (k > 0) event(fmt::format("guarded touch-down of {}: moved {:.1f} mm along its normal, levelled to {:.2f} mm", hal::to_string(swing),
                                      1e3 * moved, 1e3 * (l - rr)));
         return;
       }
-      // A little past the steel (press_m): the sole then rests on it under the arm's force, as a
-      // planned landing does, and the array's face can reach the steel.
-      const double step = std::clamp(off + p.press_m, 0.0, std::max(0.0, p.guard_max_m - moved));
+      // To just above the steel: an arm pressing the sole into the steel's soft contact would leave
+      // the array's face short of it.
+      const double step = std::clamp(off - p.standoff_m, 0.0, std::max(0.0, p.guard_max_m - moved));
       const kinematics::JointVector q = body.arm->joint_angles();
       const Eigen::Isometry3d T = chain.forward(q) * Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitX()) * Eigen::Translation3d(0, 0, -step);
       const kinematics::IkResult sol = ik.solve(T, q);
@@ -506,8 +511,9 @@ struct Executive::Impl {
       const planning::TimedTrajectory *conv = segment("to_convenient"), *to = segment("to_target"), *approach = segment("approach"),
                                       *follower = segment("follower");
       if (!conv || !to || !approach || !follower) return finish(false, "no_plan", "the jump's plan lacks a segment");
-      event(fmt::format("planned: candidate {} of {} on '{}' ({:.0f} ms)", plan.landed, candidates.size(), candidates[plan.landed].surface,
-                        ms_since(t0)));
+      const Eigen::Vector3d at = estimate() * candidates[plan.landed].pose.translation();
+      event(fmt::format("planned: candidate {} of {} on '{}', foot B to ({:.3f}, {:.3f}, {:.3f}) in the world ({:.0f} ms)", plan.landed,
+                        candidates.size(), candidates[plan.landed].surface, at.x(), at.y(), at.z(), ms_since(t0)));
       // Touch the standing array; only then release the swing foot.
       if (!magnet(Foot::a, MagnetMode::touched)) return finish(false, "standing_not_touched", "foot A's array did not report touched");
       if (!magnet(Foot::b, MagnetMode::released)) return finish(false, "swing_not_released", "foot B's array did not lift");
@@ -591,7 +597,9 @@ struct Executive::Impl {
       body.drive->command(Foot::b, -vr * per_wheel, -vl * per_wheel);  // foot B faces backwards: its left wheel is on our right
       if (std::hypot(q.x - at_frame.x, q.y - at_frame.y) >= p.frame_every_m) {
         at_frame = q;
-        if (look().mode != perception::Mode::mobile && watch_edge) {
+        // A landing in view ends the lane; `none` (the surface ends, nothing to land on seen yet)
+        // does not: the drawn face still bounds the lane, and a closer view may show the landing.
+        if (look().mode == perception::Mode::inchworm && watch_edge) {
           edge = true;
           break;
         }
@@ -604,7 +612,7 @@ struct Executive::Impl {
       wait(0.5);
       odometry_step(0.5);
       event(fmt::format("{} ended after {:.3f} m ({})", why, std::hypot(q.x - q0.x, q.y - q0.y),
-                        edge ? "perception: the standing surface ends ahead" : "its end"));
+                        edge ? "perception: the standing surface ends ahead, a landing in view" : "its end"));
     }
     return alive && !faulted;
   }
@@ -656,11 +664,26 @@ struct Executive::Impl {
         report().reason = fmt::format("the jump limit ({}) is reached", p.max_jumps);
         return end(MissionStatus::stuck);
       }
-      const int target = report().route[next];
+      // The next member: the first unvisited one of the route on which this frame offers landings
+      // (the route is the drawing's order; what the camera sees decides which of them is next).
+      int target = report().route[next];
+      std::vector<planning::LandingCandidate> found;
+      std::string unseen;
+      for (std::size_t k = next; k < report().route.size() && found.empty(); ++k) {
+        const int m = report().route[k];
+        if (report().members[m].visited) continue;
+        found = landing_candidates(m);
+        if (found.empty()) unseen += fmt::format("{}'{}': {}", unseen.empty() ? "" : "; ", ex.drawing_.members[m].name, candidate_note);
+        else target = m;
+      }
+      if (found.empty()) {
+        enter(Mode::inchworm, "no landing in view on any unvisited member of the route");
+        report().reason = "no landing in view on any unvisited member of the route (" + unseen + ")";
+        return end(MissionStatus::stuck);
+      }
       // The landings seen from here, kept in the world; then closer, until the best is within reach
       // (the camera, looking down ahead, cannot see a landing that close).
-      const std::vector<planning::LandingCandidate> found = landing_candidates(target);
-      if (!found.empty()) {
+      {
         const double ahead = (estimate().inverse() * found.front().pose).translation().x();
         if (ahead > p.reach_m + 0.01 && !drive_straight(current, ahead - p.reach_m, false, "approach")) break;
       }

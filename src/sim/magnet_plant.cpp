@@ -116,7 +116,7 @@ void MagnetArrayPlant::substep(int i, double voltage, double h) {
     s.current = voltage / r;
     return;
   }
-  const double magnet = force_scale_ * magnet_force(p_, std::max(0.0, s.gap + s.steel));
+  const double magnet = force_scale_ * magnet_force(p_, s.gap + s.steel);
   const double drive = k * transmission_ / r * voltage;  // N, before the back-EMF
   const double damping = k * k * transmission_ * transmission_ / r + p_.friction_scale[i] * p_.viscous_friction_n_s_per_m;
   const double load_friction = 1.0 / p_.screw_efficiency - 1.0;
@@ -131,9 +131,8 @@ void MagnetArrayPlant::substep(int i, double voltage, double h) {
     v = next * v < 0.0 ? 0.0 : next;  // friction stops the screw rather than reversing it
   }
   s.gap += h * v;
-  const double stop = std::max(0.0, -s.steel);  // the end stop, or the steel's surface when the sole is pressed into it
-  if (s.gap <= stop) {
-    s.gap = stop;
+  if (s.gap <= 0.0) {
+    s.gap = 0.0;
     if (v < 0.0) v = 0.0;
   }
   s.velocity = v;
@@ -148,7 +147,7 @@ double MagnetArrayPlant::read_one(int i) {
   } else if (s.sensor_fault == MagnetSensorFault::out_of_range) {
     reading = kNaN;
   } else {
-    const double distance = std::max(0.0, s.gap + s.steel) + s.bias;
+    const double distance = s.gap + s.steel + s.bias;
     if (distance < p_.sensor_range_min_m || distance > p_.sensor_range_max_m) {
       reading = kNaN;
     } else {

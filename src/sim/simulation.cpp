@@ -259,7 +259,7 @@ struct Simulation::Impl {
     int geom = -1;
     const double h = mj_ray(m, d, origin.data(), dir.data(), groups, 1, -1, &geom);
     if (h < 0 || h > kRayLift + p.magnet_ray_range_m) return std::numeric_limits<double>::infinity();
-    return h - kRayLift;  // negative: the sole is pressed into the steel's soft contact
+    return std::max(0.0, h - kRayLift);
   }
 
   // The arrays' loops at 1 kHz inside one physics step, then their pull and face pads for the step.
@@ -293,7 +293,7 @@ struct Simulation::Impl {
           ++under;
           const double w = 0.5 + y / facts.magnets.width;  // 1 at the left edge, 0 at the right
           const double retraction = w * g_left + (1 - w) * g_right;
-          const double f = force_scale[foot] * 2.0 * facts.magnet_force_n(std::max(0.0, retraction + s)) / (n * n);
+          const double f = force_scale[foot] * 2.0 * facts.magnet_force_n(retraction + s) / (n * n);
           const Eigen::Vector3d point = origin + R * Eigen::Vector3d(x, y, 0.0);
           force += f * pull_dir;
           torque += (point - com).cross(f * pull_dir);

@@ -71,7 +71,9 @@ TEST(SteelBoxes, BoltHolesAreLeftOpen) {
   double area = 0;
   for (const auto& b : sim::steel_boxes(plate)) area += 4 * b.half_size.x() * b.half_size.y();
   EXPECT_NEAR(area, plate.face.area(), 0.02 * plate.face.area());
-  EXPECT_LT(area, 0.6 * 0.45 - 5 * 0.0004);  // six 24 mm holes are open (0.00045 m^2 each)
+  Eigen::AlignedBox2d outline;
+  for (const auto& v : plate.face.outline) outline.extend(v);
+  EXPECT_LT(area, outline.volume() - 5 * 0.0004);  // six 24 mm holes are open (0.00045 m^2 each)
 }
 
 TEST(Simulation, TheModelWeighsWhatTheFactsSay) {

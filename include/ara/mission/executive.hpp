@@ -60,10 +60,9 @@ struct MissionParams {
   double drawn_margin_m = 0.02;            // m, a landing or follower placement only the drawing vouches for stays this far inside its face
   double released_gap_m = 0.006;          // m, a released array's gap when its foot's sole is on steel (the microcontroller's setting)
   double touch_tolerance_m = 0.0003;       // m, the guarded touch-down stops with the sole this close to the steel
-  double guard_step_m = 0.003;             // m, its step while a sensor sees no steel
   double sensor_spacing_m = 0.16;          // m, between an array's left and right distance sensors (robot.yaml's magnets.width)
   double level_tolerance_m = 0.00015;      // m, |left - right| the guarded touch-down leaves (the array faults beyond 0.3 mm)
-  double press_m = 0.0005;                 // m, the guarded move aims this far past the steel
+  double standoff_m = 0.0002;              // m, the guarded move aims the sole this far above the steel (the arm must not press it in)
   double guard_settle_s = 0.3;             // s, the arm settles this long before the sensors are read
   double guard_max_m = 0.02;               // m, how far it may move foot B in all
   int max_candidates = 40;                 // landings handed to the landing choice, best first

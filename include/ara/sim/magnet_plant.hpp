@@ -75,10 +75,8 @@ class MagnetArrayPlant {
   void set_sensor_fault(control::MagnetSide s, MagnetSensorFault fault, double bias_m = 0.0);
   /// Disturbance: scales the magnetic force of both halves (e.g. 1.3 for thicker steel).
   void set_magnet_force_scale(double scale) { force_scale_ = scale; }
-  /// The foot's sole is this far from the steel under that side's sensor (m; infinity: no steel;
-  /// negative: the sole is pressed that far into the steel's soft contact, whose surface then stops
-  /// the array's face before its own end stop): the sensor reads the face's distance to the steel,
-  /// max(0, gap + distance), and the magnets pull across it.
+  /// The foot's sole is this far from the steel under that side's sensor (m, >= 0; infinity: no
+  /// steel): the sensor reads gap + distance, and the magnets pull on the bar across both.
   void set_steel_distance(control::MagnetSide s, double distance_m) { side(s).steel = distance_m; }
 
   /// F(g) of one half for these parameters (N).

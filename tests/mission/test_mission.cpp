@@ -1,0 +1,185 @@
+// The mission executive: the drawing's graph and queries against worlds whose answer is known, and
+// whole missions on the MuJoCo robot (ara::bench::run_mission) with and without injected faults.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "ara/core/error.hpp"
+#include "ara/core/robot_facts.hpp"
+#include "ara/inspection/segnet.hpp"
+#include "ara/kinematics/robot_model.hpp"
+#include "ara/mission/drawing.hpp"
+#include "ara/mission/executive.hpp"
+#include "ara/world/world.hpp"
+#include "mission_run.hpp"
+
+using namespace ara;
+
+namespace {
+
+const std::string kSource = ARA_SOURCE_DIR;
+
+const world::World& slabs() {
+  static const world::World w = world::load_world(kSource + "/worlds/two_slabs.yaml");
+  return w;
+}
+const world::World& girder() {
+  static const world::World w = world::load_world(kSource + "/worlds/girder.yaml");
+  return w;
+}
+const kinematics::RobotModel& robot() {
+  static const kinematics::RobotModel r = kinematics::load_robot_model(kSource + "/models/ara.urdf");
+  return r;
+}
+const core::RobotFacts& facts() {
+  static const core::RobotFacts f = core::load_robot_facts(kSource + "/config/robot.yaml");
+  return f;
+}
+
+const nlohmann::json& member(const nlohmann::json& report, const std::string& name) {
+  for (const auto& m : report["members"])
+    if (m["name"] == name) return m;
+  throw std::runtime_error("no member " + name);
+}
+
+}  // namespace
+
+TEST(Drawing, LinksStandableAndRoute) {
+  const mission::Drawing d = bench::drawing_of(girder(), facts(), 0.0, 0.0, 1);
+  const int deck = d.find("girder/top_flange"), web = d.find("girder/web"), bottom = d.find("girder/bottom_flange"),
+            lower = d.find("lower_plate"), stiffener = d.find("stiffener_left");
+  ASSERT_GE(deck, 0);
+  ASSERT_GE(lower, 0);
+  // The 0.12 m wide stiffener cannot hold a 0.24 m wide foot; the flanges, web and plate can.
+  EXPECT_FALSE(d.members[stiffener].standable);
+  for (int m : {deck, web, bottom, lower}) EXPECT_TRUE(d.members[m].standable) << d.members[m].name;
+  // The deck reaches the lower plate (2 cm apart across the step) and the web (their edges meet);
+  // the bottom flange is 0.42 m below the deck: not linked to it.
+  auto linked = [&](int a, int b) { return std::count(d.links[a].begin(), d.links[a].end(), b) == 1; };
+  EXPECT_TRUE(linked(deck, lower));
+  EXPECT_TRUE(linked(deck, web));
+  EXPECT_FALSE(linked(deck, bottom));
+  // The route from the deck visits every standable member once and never a stiffener.
+  const std::vector<int> route = mission::plan_route(d, deck);
+  EXPECT_EQ(route.front(), deck);
+  EXPECT_EQ(std::set<int>(route.begin(), route.end()), (std::set<int>{deck, web, bottom, lower}));
+  // With a goal: the shortest chain.
+  EXPECT_EQ(mission::plan_route(d, deck, lower), (std::vector<int>{deck, lower}));
+  EXPECT_EQ(mission::plan_route(d, deck, bottom), (std::vector<int>{deck, web, bottom}));
+}
+
+TEST(Drawing, MemberAtAndEnvironment) {
+  const mission::Drawing d = bench::drawing_of(slabs(), facts(), 0.0, 0.0, 1);
+  EXPECT_EQ(d.members[mission::member_at(d, Eigen::Vector3d(0.3, 0.1, 0.0), 0.01)].name, "floor_slab");
+  EXPECT_EQ(d.members[mission::member_at(d, Eigen::Vector3d(0.8, 0.2, 0.4), 0.01)].name, "wall_slab");
+  EXPECT_EQ(mission::member_at(d, Eigen::Vector3d(0.3, 0.1, 0.05), 0.01), -1);  // 5 cm above the floor
+  EXPECT_EQ(mission::member_at(d, Eigen::Vector3d(-0.6, 0.0, 0.0), 0.01), -1);  // beyond its edge
+  // The environment in a base frame: the floor's top face at the base's z = 0.
+  const Eigen::Isometry3d T_world_base(Eigen::Translation3d(0.3, 0.0, 0.0));
+  const auto env = mission::environment_in(d, T_world_base);
+  ASSERT_EQ(env.size(), 2u);
+  double top = -1;
+  for (const auto& v : env[d.find("floor_slab")].vertices) top = std::max(top, v.z());
+  EXPECT_NEAR(top, 0.0, 1e-12);
+  // The as-built error moves the drawing, within its bound.
+  const mission::Drawing off = bench::drawing_of(slabs(), facts(), 0.005, 0.3, 7);
+  const double shift = (off.members[0].T_world_member.translation() - d.members[0].T_world_member.translation()).norm();
+  EXPECT_GT(shift, 1e-4);
+  EXPECT_LE(shift, 0.005 + 1e-12);
+}
+
+TEST(Drawing, BadDrawingsThrow) {
+  mission::Drawing empty;
+  EXPECT_THROW(mission::connect(empty, {}), core::InputError);
+  mission::Drawing twice = bench::drawing_of(slabs(), facts(), 0.0, 0.0, 1);
+  twice.members[1].name = twice.members[0].name;
+  EXPECT_THROW(mission::connect(twice, {}), core::InputError);
+  mission::DrawingParams bad;
+  bad.link_gap_m = -1;
+  mission::Drawing d = bench::drawing_of(slabs(), facts(), 0.0, 0.0, 1);
+  EXPECT_THROW(mission::connect(d, bad), core::ParameterError);
+  EXPECT_THROW(mission::plan_route(d, 5), core::InputError);
+}
+
+// The paper's experiment closed loop: perceive on the floor, drive, see the wall, approach, plan the
+// jump from what the camera saw, execute it through the hal (guarded touch-down on foot B's own
+// distance sensors), inspecting with the CNN on the way. Today the touch-down on a landing taken
+// from perception (a few mm and tenths of a degree off) stalls foot B's array against the arm's
+// stiff servos: the robot must then hold, both arrays touched, and never fall (README: the mission).
+TEST(Mission, TwoSlabsFloorToWallEndsSafe) {
+  const inspection::Segmenter model = inspection::Segmenter::load(kSource + "/models/segnet.pt");
+  bench::MissionRunOptions o;
+  o.seed = 1;
+  const bench::MissionRun r = bench::run_mission(slabs(), robot(), facts(), &model, o);
+  const nlohmann::json& j = r.report;
+  EXPECT_FALSE(j["fell"].get<bool>()) << j["reason"];
+  EXPECT_EQ(j["jumps"]["attempted"], 1);
+  EXPECT_TRUE(member(j, "floor_slab")["visited"].get<bool>());
+  if (j["status"] == "completed") {
+    EXPECT_EQ(j["jumps"]["succeeded"], 1);
+    EXPECT_TRUE(member(j, "wall_slab")["visited"].get<bool>());
+  } else {
+    EXPECT_EQ(j["status"], "aborted") << j["reason"];
+    EXPECT_TRUE(j["fault"].get<bool>());
+    EXPECT_NE(j["reason"].get<std::string>().find("held after a fault: foot_b"), std::string::npos) << j["reason"];
+  }
+  // The robot drove up to the wall on the floor: foot A's true x grew from its start by the lane
+  // and the approach (0.3 to 0.45 m; the wall is at 0.8).
+  EXPECT_GT(r.samples.back().foot_a.x() - r.samples.front().foot_a.x(), 0.3);
+  // The executive's belief against the truth (the start is given to it 5 mm / 0.5 deg off).
+  EXPECT_LT(j["localization_error_mm"]["median"].get<double>(), 10.0);
+  EXPECT_LT(j["localization_error_mm"]["max"].get<double>(), 25.0);
+  EXPECT_GE(j["marker_fixes"].get<int>(), 1);
+  // Where the camera looked, the map agrees with the true corrosion (the CNN's own IoU is ~0.7).
+  EXPECT_GT(member(j, "wall_slab")["coverage"].get<double>(), 0.3);
+  EXPECT_GT(member(j, "wall_slab")["defect_iou"].get<double>(), 0.5);
+  EXPECT_GT(member(j, "floor_slab")["defect_iou"].get<double>(), 0.5);
+}
+
+// A fault the magnet controllers detect (a stuck distance sensor on either foot while driving)
+// holds the robot on its touched magnets at once and ends the mission,
+// naming the fault; it never falls and nothing is released. (A magnet that loses its pull without a
+// sensor seeing it, or a sensor that sticks while its array is released, is not detected today:
+// README, the mission's limits.)
+TEST(Mission, DetectedFaultsEndInASafeHold) {
+  for (const auto& [fault, at] : std::vector<std::pair<std::string, double>>{{"sensor_stuck:a:left@3", 3.0}, {"sensor_stuck:b:right@5", 5.0}}) {
+    bench::MissionRunOptions o;
+    o.faults = {sim::parse_fault(fault)};
+    o.max_sim_time_s = 120;
+    const bench::MissionRun r = bench::run_mission(slabs(), robot(), facts(), nullptr, o);
+    const nlohmann::json& j = r.report;
+    EXPECT_FALSE(j["fell"].get<bool>()) << fault << ": " << j["reason"];
+    EXPECT_EQ(j["status"], "aborted") << fault << ": " << j["reason"];
+    EXPECT_TRUE(j["fault"].get<bool>()) << fault;
+    const std::string foot = fault.substr(13, 1) == "a" ? "foot_a" : "foot_b";
+    EXPECT_NE(j["reason"].get<std::string>().find("held after a fault: " + foot + " magnets: sensor_stuck"), std::string::npos)
+        << fault << ": " << j["reason"];
+    double held = -1;
+    for (const auto& e : j["events"])
+      if (e["mode"] == "hold" && held < 0) held = e["t"].get<double>();
+    EXPECT_GT(held, at) << fault;
+    EXPECT_LT(held, at + 2.0) << fault;  // detected within 2 s of the injection
+  }
+}
+
+// Without markers the mission still runs on odometry (encoders, gyro) up to the jump.
+TEST(Mission, LostMarkersFallBackOnOdometry) {
+  world::World w = slabs();
+  w.markers.clear();
+  bench::MissionRunOptions o;
+  const bench::MissionRun r = bench::run_mission(w, robot(), facts(), nullptr, o);
+  EXPECT_EQ(r.report["marker_fixes"], 0);
+  EXPECT_FALSE(r.report["fell"].get<bool>());
+  EXPECT_EQ(r.report["jumps"]["attempted"], 1);
+  // The start's 5 mm error stays: nothing corrects it, and odometry adds little over 0.4 m.
+  EXPECT_LT(r.report["localization_error_mm"]["median"].get<double>(), 15.0);
+}
+
+TEST(Mission, BadParametersThrow) {
+  mission::MissionParams p;
+  p.control_rate_hz = 0;
+  EXPECT_THROW(p.validate(), core::ParameterError);
+  p = {};
+  p.camera.width = 641;
+  EXPECT_THROW(p.validate(), core::ParameterError);
+}
