@@ -104,14 +104,14 @@ expect localize-no-image 2 "unreadable" -- "$ara" localize "$tmp/none.png" --int
 expect localize-bad-map 2 "missing required key 'pose'" -- "$ara" localize "$tmp/f.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$src/worlds/girder.yaml" --extrinsics $ex
 
 # ara sim: the MuJoCo robot. Parked on the wall slab it holds; released it falls; the drive fits the
-# floor slab (0.8 m: 0.18 m of room); bad faults and scenarios are errors that name them.
+# floor slab (1.2 m: 0.58 m of room); bad faults and scenarios are errors that name them.
 "$ara" --json sim --world "$src/worlds/two_slabs.yaml" --scenario park-wall --duration 2 >"$tmp/park.json" 2>/dev/null
 expect_jq sim-park '.outcome == "held" and .fell == false and (.max_displacement_mm | all(. < 1)) and .sim_time_s > 2.9
   and .realtime_factor > 0 and (.events | length >= 1)' "$tmp/park.json"
 "$ara" --json sim --world "$src/worlds/two_slabs.yaml" --scenario park-wall --duration 2 --switch-at 0.2 >"$tmp/release.json" 2>/dev/null
 expect_jq sim-release '.outcome == "fell" and .fell and .fall.time_s > 1.2 and .fall.time_s < 1.7 and (.fall.cause | length > 0)' "$tmp/release.json"
 "$ara" --json sim --world "$src/worlds/two_slabs.yaml" --scenario drive >"$tmp/drive.json" 2>/dev/null
-expect_jq sim-drive '.outcome == "completed" and (.drive.commanded_m - 0.18 | fabs) < 0.01 and .drive.odometry_error_mm < 5' "$tmp/drive.json"
+expect_jq sim-drive '.outcome == "completed" and (.drive.commanded_m - 0.58 | fabs) < 0.01 and .drive.odometry_error_mm < 5' "$tmp/drive.json"
 expect sim-fault-bad 2 "is not a foot" -- "$ara" sim --world "$src/worlds/two_slabs.yaml" --fault magnet_weak:c
 expect sim-scenario-bad 2 "unknown scenario 'fly'" -- "$ara" sim --world "$src/worlds/two_slabs.yaml" --scenario fly
 expect sim-mjcf 0 "held" -- "$ara" sim --world "$src/worlds/two_slabs.yaml" --duration 0.5 --mjcf "$tmp/ara.xml"
@@ -166,14 +166,14 @@ expect plan-jump-done 0 '"to_mobile","done"\]' -- "$ara" --json plan-jump --worl
 expect plan-jump-none 0 '"final_phase":"holding"' -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.25 0.58 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 # No room for the follower: the mobile configuration puts foot A 0.30 m behind foot B along foot B's
 # x, which the target's quaternion turns to the world's +y; landing at y = -0.12 (foot B's footprint,
-# 0.28 m along y, is on the wall: y in [-0.26, 0.02]) leaves foot A's place at y = -0.42, beyond the
-# wall's edge at y = -0.3.
+# 0.28 m along y, is on the wall: y in [-0.26, 0.02]) leaves foot A's footprint centred at y = -0.42,
+# reaching y = -0.56, beyond the wall's edge at y = -0.45.
 "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 -0.12 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf" >"$tmp/no_room.json" 2>/dev/null
 expect_jq plan-jump-no-room '.status == "holding" and .landing_status == "no_landing" and .landing[0].status == "not_accepted" and .landed == -1
   and (.landing[0].reason | test("^the follower.s place \\(-0\\.30, -?0\\.00\\) in the landing foot.s frame is not on .wall_slab.$"))' "$tmp/no_room.json"
-# No room for the standing foot's own mobile configuration: with foot A at x = 0.05, foot B's place
-# 0.30 m behind it is at x = -0.25, off the floor slab (x in [0, 0.8]); the jump never starts.
-expect plan-jump-no-room-standing 0 "foot B's place in the mobile configuration (-0.30, 0.00) is not on 'floor_slab'.*\"status\":\"not_started\"" -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.05 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
+# No room for the standing foot's own mobile configuration: with foot A at x = -0.25, foot B's place
+# 0.30 m behind it is at x = -0.55, off the floor slab (x in [-0.4, 0.8]); the jump never starts.
+expect plan-jump-no-room-standing 0 "foot B's place in the mobile configuration (-0.30, 0.00) is not on 'floor_slab'.*\"status\":\"not_started\"" -- "$ara" --json plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose -0.25 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-target-count 2 "7 numbers each" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --target 0.8 0.15 0.42 --urdf "$src/models/ara.urdf"
 expect plan-jump-target-off 2 "target 1 is not on any member" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 0.15 0.42 -0.5 -0.5 0.5 0.5 --target 0.5 0.15 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
 expect plan-jump-target-nan 2 "not finite" -- "$ara" plan-jump --world "$src/worlds/two_slabs.yaml" --standing-foot-pose 0.45 0 0 0 0 0 1 --target 0.8 nan 0.42 -0.5 -0.5 0.5 0.5 --urdf "$src/models/ara.urdf"
