@@ -17,7 +17,6 @@
 #include "ara/core/random.hpp"
 #include "ara/core/region_raster.hpp"
 #include "ara/inspection/defect_map.hpp"
-#include "ara/kinematics/ik.hpp"
 #include "ara/mission/executive.hpp"
 #include "ara/planning/jump_executor.hpp"
 #include "ara/sim/scenarios.hpp"
@@ -70,13 +69,6 @@ Eigen::Isometry3d perturbed(const Eigen::Isometry3d& T, double metres, double de
   out.translation() += metres * shift / std::max(1.0, shift.norm());
   out.linear() = Eigen::AngleAxisd(u(rng) * degrees * kPi / 180, axis).toRotationMatrix() * T.linear();
   return out;
-}
-
-kinematics::JointVector mobile_configuration(const kinematics::RobotModel& robot) {
-  const planning::JumpExecutionParams p;
-  const kinematics::IkResult r = kinematics::IkSolver(robot.a_to_b).solve(p.mobile, p.convenient);
-  if (r.status != kinematics::IkStatus::ok) throw core::InputError("mission: no IK solution for the mobile configuration: " + r.reason);
-  return r.q;
 }
 
 double median(std::vector<double> v) {
@@ -225,7 +217,7 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
   sp.camera = world::CameraModel{};
   sim::InitialPose ip;
   ip.T_world_foot_a = start;
-  ip.q = mobile_configuration(robot);
+  ip.q = planning::mobile_configuration(robot, planning::JumpExecutionParams{});
   sim::Simulation sim(w, robot, facts, ip, sp, o.seed);
   for (const auto& f : o.faults) sim.inject(f);
 

@@ -233,4 +233,10 @@ JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vecto
   return ex;
 }
 
+kinematics::JointVector mobile_configuration(const kinematics::RobotModel& robot, const JumpExecutionParams& params) {
+  const kinematics::IkResult r = kinematics::IkSolver(robot.a_to_b).solve(params.mobile, params.convenient);
+  if (r.status != kinematics::IkStatus::ok) throw core::InputError("no IK solution for the mobile configuration: " + r.reason);
+  return r.q;
+}
+
 }  // namespace ara::planning

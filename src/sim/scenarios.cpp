@@ -10,7 +10,6 @@
 
 #include "ara/control/mobile.hpp"
 #include "ara/core/error.hpp"
-#include "ara/kinematics/ik.hpp"
 #include "ara/planning/jump_executor.hpp"
 #include "ara/sim/scene.hpp"
 
@@ -47,13 +46,7 @@ double angle_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 
 hal::JointTrajectory to_hal(const planning::TimedTrajectory& t) { return {t.t, t.q}; }
 
-kinematics::JointVector mobile_configuration(const kinematics::RobotModel& robot) {
-  const planning::JumpExecutionParams p;
-  const kinematics::IkSolver ik(robot.a_to_b);
-  const kinematics::IkResult r = ik.solve(p.mobile, p.convenient);
-  if (r.status != kinematics::IkStatus::ok) throw core::InputError("sim: no IK solution for the mobile configuration: " + r.reason);
-  return r.q;
-}
+kinematics::JointVector mobile_configuration(const kinematics::RobotModel& robot) { return planning::mobile_configuration(robot, {}); }
 
 // Steps the simulation, records samples and events, renders camera frames when asked.
 struct Runner {

@@ -34,6 +34,10 @@ struct JumpExecutionParams {
   void validate() const;
 };
 
+/// The arm's angles of the mobile configuration: IK of params.mobile from P_conv. Throws InputError
+/// when there is none (a robot model that cannot fold into it).
+kinematics::JointVector mobile_configuration(const kinematics::RobotModel& robot, const JumpExecutionParams& params);
+
 /// What the robot reports while the executor waits in `phase` (the `visit`-th time, from 0): the
 /// model returns `nominal` for success or a failure event (timeout, contact_not_confirmed, a
 /// magnet's sensors disagreeing, a grip lost, a slip, power lost). The default model always returns `nominal`.
