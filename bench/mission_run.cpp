@@ -238,7 +238,13 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
   const Eigen::Vector3d xb = (start.inverse() * believed).linear().col(0);
   prior.linear() = start.linear() * Eigen::AngleAxisd(std::atan2(xb.y(), xb.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
 
-  mission::Executive ex(sim.robot(), robot, drawing_of(w, facts, o.as_built_m, o.as_built_deg, o.seed), mp, segmenter, prior);
+  mission::Drawing drawn = drawing_of(w, facts, o.as_built_m, o.as_built_deg, o.seed);
+  if (o.goal && drawn.find(*o.goal) < 0) {
+    std::string names;
+    for (const auto& m : drawn.members) names += (names.empty() ? "" : ", ") + m.name;
+    throw core::InputError(fmt::format("mission: the goal '{}' is not a member of the world ({})", *o.goal, names));
+  }
+  mission::Executive ex(sim.robot(), robot, std::move(drawn), mp, segmenter, prior);
 
   MissionRun run;
   double next_sample = 0, next_progress = 0;

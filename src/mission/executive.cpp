@@ -512,8 +512,9 @@ struct Executive::Impl {
                                       *follower = segment("follower");
       if (!conv || !to || !approach || !follower) return finish(false, "no_plan", "the jump's plan lacks a segment");
       const Eigen::Vector3d at = estimate() * candidates[plan.landed].pose.translation();
-      event(fmt::format("planned: candidate {} of {} on '{}', foot B to ({:.3f}, {:.3f}, {:.3f}) in the world ({:.0f} ms)", plan.landed,
-                        candidates.size(), candidates[plan.landed].surface, at.x(), at.y(), at.z(), ms_since(t0)));
+      // No wall time in the event: events are the same at any load (the time is in the report's wall_ms_by_part).
+      event(fmt::format("planned: candidate {} of {} on '{}', foot B to ({:.3f}, {:.3f}, {:.3f}) in the world", plan.landed,
+                        candidates.size(), candidates[plan.landed].surface, at.x(), at.y(), at.z()));
       // Touch the standing array; only then release the swing foot.
       if (!magnet(Foot::a, MagnetMode::touched)) return finish(false, "standing_not_touched", "foot A's array did not report touched");
       if (!magnet(Foot::b, MagnetMode::released)) return finish(false, "swing_not_released", "foot B's array did not lift");

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Same input, same answer, at any load: runs the searches (IK, jump planning and execution, landing
-# choice, perception, the planning test suite) and the physics simulation once on a quiet machine and once beside two busy
+# choice, perception, the planning test suite), the physics simulation and the mission once on a quiet machine and once beside two busy
 # processes, and requires the JSON results to be identical, timings aside.
 # Usage: test_determinism.sh ARA TEST_PLANNING SOURCE_DIR
 set -u
@@ -27,11 +27,12 @@ commands=(
   "perceive --world $src/worlds/girder.yaml --view robot_step --robot $src/config/robot.yaml"
   "sim --world $src/worlds/two_slabs.yaml --scenario jump --urdf $urdf"
   "sim --world $src/worlds/two_slabs.yaml --scenario park-wall --duration 2 --switch-at 0.5 --fault sensor_stuck:b:left@0.2"
+  "mission --world $src/worlds/two_slabs.yaml --out $tmp/mission --urdf $urdf --threads 1"
 )
 # Timings differ from run to run by nature: keys named ms or us or ending in _ms or _us, the simulation's
-# wall time and real-time factor, and the KDL-with-restarts row of bench ik, whose baseline protocol is a
+# and the mission's wall time, real-time factor and wall time by part, and the KDL-with-restarts row of bench ik, whose baseline protocol is a
 # wall-clock budget (ours is bounded by attempts).
-strip='walk(if type == "object" then with_entries(select(.key | test("(^|_)(ms|us)$|^wall_time_s$|^realtime_factor$") | not)) | del(.kdl_restarts) else . end)'
+strip='walk(if type == "object" then with_entries(select(.key | test("(^|_)(ms|us)$|^wall_time_s$|^realtime_factor$|^wall_ms_by_part$") | not)) | del(.kdl_restarts) else . end)'
 
 run_all() {  # run_all OUT_PREFIX
   local i=0 rc=0
