@@ -49,17 +49,19 @@ core::CameraIntrinsics halved(const core::CameraIntrinsics& K) {
   return h;
 }
 
-// Moves a drawn member's mesh (base frame) so that its top face lies on the plane the robot
-// measured (point p, unit normal n, base frame): turned about the face's point nearest p so its
-// normal is n, then shifted along n onto p. The drawing's as-built error is thus corrected where
-// the robot looks: under its standing foot and at the landing it perceived.
+// The rigid motion that puts a drawn member's top face (T_member, any frame) on the plane the robot
+// measured (point p, unit normal n, same frame): turned about the face's point nearest p so that its
+// normal is n, then shifted along n onto p. The drawing's as-built error is thus corrected where the
+// robot looks: under its standing foot and at the landing it perceived.
+Eigen::Isometry3d onto_plane(const Eigen::Isometry3d& T_member, const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
+  const Eigen::Vector3d nm = T_member.linear().col(2);
+  const Eigen::Vector3d p0 = p - nm.dot(p - T_member.translation()) * nm;  // on the drawn face's plane
+  return Eigen::Translation3d(p0 + n.dot(p - p0) * n) * Eigen::Quaterniond::FromTwoVectors(nm, n) * Eigen::Translation3d(-p0);
+}
+
 void register_to_plane(planning::Mesh& mesh, const Eigen::Isometry3d& T_base_member, const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
-  const Eigen::Vector3d nm = T_base_member.linear().col(2);
-  const Eigen::Vector3d o = T_base_member.translation();
-  const Eigen::Vector3d p0 = p - nm.dot(p - o) * nm;  // on the drawn face's plane
-  const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(nm, n).toRotationMatrix();
-  const Eigen::Vector3d shift = n.dot(p - p0) * n;
-  for (auto& v : mesh.vertices) v = p0 + R * (v - p0) + shift;
+  const Eigen::Isometry3d C = onto_plane(T_base_member, p, n);
+  for (auto& v : mesh.vertices) v = C * v;
 }
 
 // T_footA_footB of a landing rotated by `yaw` about its normal.
@@ -118,7 +120,6 @@ void MissionParams::validate() const {
   core::require_non_negative("mission.drawn_margin_m", drawn_margin_m);
   core::require_in_range("mission.max_candidates", max_candidates, 1, 10000);
   core::require_in_range("mission.max_jumps", max_jumps, 0, 1000);
-  core::require_in_range("mission.max_lanes", max_lanes, 1, 1000);
   core::require_positive("mission.max_sim_time_s", max_sim_time_s);
   if (camera.width % 2 || camera.height % 2) throw core::ParameterError(fmt::format("mission.camera: the image size {}x{} must be even (the CNN sees it halved)", camera.width, camera.height));
 }
@@ -439,12 +440,7 @@ struct Executive::Impl {
     if (plane) {
       // The drawn member moved onto the perceived plane, then a grid of placements over its face.
       const DrawnMember& dm = ex.drawing_.members[target];
-      Eigen::Isometry3d T_reg = dm.T_world_member;
-      const Eigen::Vector3d n = plane->linear().col(2), nm = dm.T_world_member.linear().col(2);
-      const Eigen::Vector3d p0 = plane->translation() - nm.dot(plane->translation() - dm.T_world_member.translation()) * nm;
-      T_reg.linear() = Eigen::Quaterniond::FromTwoVectors(nm, n).toRotationMatrix() * dm.T_world_member.linear();
-      T_reg.translation() = p0 + Eigen::Quaterniond::FromTwoVectors(nm, n).toRotationMatrix() * (dm.T_world_member.translation() - p0) +
-                            n.dot(plane->translation() - p0) * n;
+      const Eigen::Isometry3d T_reg = onto_plane(dm.T_world_member, plane->translation(), plane->linear().col(2)) * dm.T_world_member;
       Eigen::AlignedBox2d box;
       for (const auto& v : dm.face.outline) box.extend(v);
       for (double u = box.min().x(); u <= box.max().x(); u += p.candidate_step_m)

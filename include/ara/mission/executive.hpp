@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 #include <Eigen/Geometry>
-#include "ara/control/coverage.hpp"
 #include "ara/control/mobile.hpp"
 #include "ara/core/camera.hpp"
 #include "ara/hal/hal.hpp"
@@ -67,7 +66,6 @@ struct MissionParams {
   double guard_max_m = 0.02;               // m, how far it may move foot B in all
   int max_candidates = 40;                 // landings handed to the landing choice, best first
   int max_jumps = 8;
-  int max_lanes = 16;
   double max_sim_time_s = 900.0;           // s of robot time: the outer safety net (status aborted)
   std::uint64_t seed = 1;                  // the planners'
   void validate() const;
