@@ -113,6 +113,7 @@ void MissionParams::validate() const {
   core::require_positive("mission.released_gap_m", released_gap_m);
   core::require_positive("mission.touch_tolerance_m", touch_tolerance_m);
   core::require_positive("mission.guard_max_m", guard_max_m);
+  core::require_non_negative("mission.seat_torque_nm", seat_torque_nm);
   core::require_non_negative("mission.guard_settle_s", guard_settle_s);
   core::require_non_negative("mission.standoff_m", standoff_m);
   core::require_positive("mission.sensor_spacing_m", sensor_spacing_m);
@@ -373,6 +374,18 @@ struct Executive::Impl {
                       1e3 * r.gaps.gap_left_m, 1e3 * r.gaps.gap_right_m, 1e3 * moved));
   }
 
+  // The swing foot's array engages with its pitch joint limited to seat_torque_nm: the end of the
+  // sole that touches first becomes the pivot and the magnets' pull turns the sole flat, as a
+  // compliant wrist would. Once touched (or not), the joint holds where it is at full torque.
+  bool seat(Foot swing) {
+    const int joint = swing == Foot::b ? 5 : 0;  // j6 and j1: the pitch (y) joints next to foot B and foot A
+    body.arm->set_torque_limit(joint, p.seat_torque_nm);
+    const bool ok = magnet(swing, MagnetMode::touched);
+    body.arm->set_target(body.arm->joint_angles());
+    body.arm->set_torque_limit(joint, std::numeric_limits<double>::infinity());
+    return ok;
+  }
+
   static planning::TimedTrajectory reversed(const planning::TimedTrajectory& t) {
     planning::TimedTrajectory r;
     const double T = t.t.empty() ? 0.0 : t.t.back();
@@ -517,8 +530,7 @@ struct Executive::Impl {
       if (!follow("to_convenient", *conv) || !follow("to_target", *to) || !follow("approach", *approach))
         return finish(false, "motion", faulted ? report().reason : "the arm did not complete the landing motion");
       guarded_touchdown(Foot::b);
-      const kinematics::JointVector q_land = body.arm->joint_angles();
-      if (!magnet(Foot::b, MagnetMode::touched)) {
+      if (!seat(Foot::b)) {
         if (faulted || !alive) return finish(false, "contact", "foot B's contact failed: " + report().reason);
         // Contact not confirmed by both sensors: lift it, go back the way it came, re-plan without it.
         event("foot B's contact not confirmed: retreating to the mobile configuration");
@@ -528,12 +540,13 @@ struct Executive::Impl {
         candidates.erase(candidates.begin() + plan.landed);
         continue;
       }
+      const kinematics::JointVector q_land = body.arm->joint_angles();  // as seated
       rec.T_world_b_landed = estimate() * robot.a_to_b.forward(q_land);
       event("foot B touched: both sensors confirm the contact");
       if (!magnet(Foot::a, MagnetMode::released)) return finish(false, "standing_not_released", "foot A's array did not lift");
       if (!follow("follower", *follower)) return finish(false, "motion", "the follower did not complete");
       guarded_touchdown(Foot::a);
-      if (!magnet(Foot::a, MagnetMode::touched)) return finish(false, "contact", "foot A's contact after the follower failed");
+      if (!seat(Foot::a)) return finish(false, "contact", "foot A's contact after the follower failed");
       const kinematics::JointVector q_follow = body.arm->joint_angles();
       const Eigen::Isometry3d T_world_a = rec.T_world_b_landed * robot.b_to_a.forward(q_follow);
       if (!magnet(Foot::a, MagnetMode::untouched) || !magnet(Foot::b, MagnetMode::untouched))
@@ -543,6 +556,28 @@ struct Executive::Impl {
       return finish(true, "jumped", "");
     }
     return finish(false, faulted ? "fault_hold" : "retries", faulted ? report().reason : "every retry failed");
+  }
+
+  // Landings kept in the world since they were seen moved onto the target's plane as the last frame
+  // measures it: its normal and distance, relative to the robot now, carry no odometry drift since
+  // (a heading error of one degree would tilt the landing foot by as much).
+  void onto_fresh_plane(int target, std::vector<planning::LandingCandidate>& candidates) {
+    const Eigen::Isometry3d T_world_base = estimate();
+    for (const auto& sr : last.surfaces) {
+      const Eigen::Vector3d c = T_world_base * sr.centroid, n = T_world_base.linear() * sr.normal;
+      if (member_at(ex.drawing_, c, p.member_tolerance_m) != target) continue;
+      double turned = 0.0, shifted = 0.0;
+      for (auto& l : candidates) {
+        const Eigen::Isometry3d before = l.pose;
+        l.pose = onto_plane(l.pose, c, n.dot(l.pose.linear().col(2)) < 0 ? -n : n) * l.pose;
+        turned = std::max(turned, Eigen::AngleAxisd(before.linear().transpose() * l.pose.linear()).angle());
+        shifted = std::max(shifted, (l.pose.translation() - before.translation()).norm());
+      }
+      event(fmt::format("landings on '{}' moved onto its plane as seen now: up to {:.2f} deg and {:.1f} mm", ex.drawing_.members[target].name,
+                        turned * 180 / std::numbers::pi, 1e3 * shifted));
+      return;
+    }
+    event(fmt::format("'{}' is not in the last frame: the landings stay as seen before", ex.drawing_.members[target].name));
   }
 
   // ---- mobile: one straight lane along the heading, to the drawn face's end or the perceived edge ----
@@ -684,6 +719,9 @@ struct Executive::Impl {
         const double ahead = (estimate().inverse() * found.front().pose).translation().x();
         if (ahead > p.reach_m + 0.01 && !drive_straight(current, ahead - p.reach_m, false, "approach")) break;
       }
+      enter(Mode::perceive, fmt::format("within reach of '{}': a fresh frame of its plane", ex.drawing_.members[target].name));
+      look();
+      onto_fresh_plane(target, found);
       if (!jump(current, target, found)) {
         if (faulted || !alive) break;
         report().reason = report().jumps.back().reason;

@@ -83,6 +83,7 @@ struct Simulation::Impl {
     void follow(const hal::JointTrajectory& t) override { s->arm_follow(t); }
     bool moving() const override { return s->arm_moving(); }
     kinematics::JointVector joint_angles() const override { return s->measured_joints(); }
+    void set_torque_limit(int joint, double limit_nm) override { s->set_torque_limit(joint, limit_nm); }
   };
   struct CameraView : hal::DepthCamera {
     Impl* s;
@@ -104,6 +105,7 @@ struct Simulation::Impl {
   std::array<std::array<int, 4>, 2> pads{};
   std::array<int, 6> arm_qpos{}, arm_dof{}, arm_act{};
   std::array<double, 6> effort{}, velocity_limit{};
+  std::array<double, 6> torque_limit{};  // N m, at most effort (hal::Arm::set_torque_limit)
   std::vector<GeomKind> geom_kind;
   std::vector<std::string> geom_member;
   int gyro_adr = 0, accel_adr = 0, quat_adr = 0;
@@ -229,7 +231,7 @@ struct Simulation::Impl {
       arm_qpos[i] = m->jnt_qposadr[j];
       arm_dof[i] = m->jnt_dofadr[j];
       arm_act[i] = id_of(m, mjOBJ_ACTUATOR, names::kJoint[i]);
-      effort[i] = m->actuator_ctrlrange[2 * arm_act[i] + 1];
+      effort[i] = torque_limit[i] = m->actuator_ctrlrange[2 * arm_act[i] + 1];
       velocity_limit[i] = joints[i].velocity > 0 ? joints[i].velocity : 0.5;
     }
     geom_kind.resize(m->ngeom);
@@ -366,8 +368,9 @@ struct Simulation::Impl {
     for (int i = 0; i < 6; ++i) {
       const double e = q_lagged[i] - d->qpos[arm_qpos[i]];
       const double ff = lag_tau[i] > 0 ? 0.0 : p.physics.joint_kd * qd_ref[i];
-      integral[i] = std::clamp(integral[i] + p.physics.joint_ki * e * h, -effort[i], effort[i]);
-      d->ctrl[arm_act[i]] = std::clamp(p.physics.joint_kp * e + integral[i] + ff, -effort[i], effort[i]);
+      const double limit = torque_limit[i];
+      integral[i] = std::clamp(integral[i] + p.physics.joint_ki * e * h, -limit, limit);
+      d->ctrl[arm_act[i]] = std::clamp(p.physics.joint_kp * e + integral[i] + ff, -limit, limit);
     }
     const double stall = facts.wheels.stall_torque;
     for (int foot = 0; foot < 2; ++foot)
@@ -492,6 +495,12 @@ struct Simulation::Impl {
     kinematics::JointVector q;
     for (int i = 0; i < 6; ++i) q[i] = d->qpos[arm_qpos[i]];
     return q;
+  }
+
+  void set_torque_limit(int joint, double limit_nm) {
+    if (joint < 0 || joint >= 6) throw core::InputError(fmt::format("arm: no joint {} (0-5)", joint));
+    if (!(limit_nm >= 0)) throw core::InputError(fmt::format("arm: joint {}'s torque limit {} N m must be at least 0", joint, limit_nm));
+    torque_limit[joint] = std::min(limit_nm, effort[joint]);
   }
 
   kinematics::JointVector measured_joints() const {

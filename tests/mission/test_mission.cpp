@@ -102,27 +102,24 @@ TEST(Drawing, BadDrawingsThrow) {
 }
 
 // The paper's experiment closed loop: perceive on the floor, drive, see the wall, approach, plan the
-// jump from what the camera saw, execute it through the hal (guarded touch-down on foot B's own
-// distance sensors), inspecting with the CNN on the way. Today the touch-down on a landing taken
-// from perception (a few mm and tenths of a degree off) stalls foot B's array against the arm's
-// stiff servos: the robot must then hold, both arrays touched, and never fall (README: the mission).
-TEST(Mission, TwoSlabsFloorToWallEndsSafe) {
+// jump from what the camera saw (the landing re-measured on a fresh frame within reach), execute it
+// through the hal (guarded touch-down on foot B's own distance sensors, the sole seated by its
+// magnets on a compliant wrist), inspecting with the CNN on the way: both members visited.
+TEST(Mission, TwoSlabsFloorToWallCompletes) {
   const inspection::Segmenter model = inspection::Segmenter::load(kSource + "/models/segnet.pt");
   bench::MissionRunOptions o;
   o.seed = 1;
   const bench::MissionRun r = bench::run_mission(slabs(), robot(), facts(), &model, o);
   const nlohmann::json& j = r.report;
   EXPECT_FALSE(j["fell"].get<bool>()) << j["reason"];
+  EXPECT_EQ(j["status"], "completed") << j["reason"];
   EXPECT_EQ(j["jumps"]["attempted"], 1);
+  EXPECT_EQ(j["jumps"]["succeeded"], 1);
   EXPECT_TRUE(member(j, "floor_slab")["visited"].get<bool>());
-  if (j["status"] == "completed") {
-    EXPECT_EQ(j["jumps"]["succeeded"], 1);
-    EXPECT_TRUE(member(j, "wall_slab")["visited"].get<bool>());
-  } else {
-    EXPECT_EQ(j["status"], "aborted") << j["reason"];
-    EXPECT_TRUE(j["fault"].get<bool>());
-    EXPECT_NE(j["reason"].get<std::string>().find("held after a fault: foot_b"), std::string::npos) << j["reason"];
-  }
+  EXPECT_TRUE(member(j, "wall_slab")["visited"].get<bool>());
+  // Foot A ended on the wall (x = 0.8, as built), foot B too.
+  EXPECT_NEAR(r.samples.back().foot_a.x(), 0.8, 0.01);
+  EXPECT_NEAR(r.samples.back().foot_b.x(), 0.8, 0.01);
   // The robot drove up to the wall on the floor: foot A's true x grew from its start by the lane
   // and the approach (0.3 to 0.45 m; the wall is at 0.8).
   EXPECT_GT(r.samples.back().foot_a.x() - r.samples.front().foot_a.x(), 0.3);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <fmt/format.h>
@@ -242,6 +243,29 @@ TEST(Sensors, TheHalReadsTheSimulatedRobot) {
   }
   EXPECT_GT(valid, 10000);
   EXPECT_TRUE(frame.T_base_camera.isApprox(facts().T_base_camera));
+}
+
+// A servo's torque limit: j1 carries the lifted arm and foot B against gravity; limited to 1 N m it
+// yields (the arm sinks), at its rated effort it holds, and given its target back it returns there.
+TEST(Arm, ATorqueLimitedServoYieldsAndRecovers) {
+  sim::InitialPose start;
+  start.T_world_foot_a = Eigen::Translation3d(0.1, 0, 0) * Eigen::Isometry3d::Identity();
+  planning::JumpExecutionParams jp;
+  start.q = jp.convenient;
+  sim::Simulation s(two_slabs(), robot(), facts(), start, {}, 3, control::MagnetMode::touched, control::MagnetMode::released);
+  const hal::Robot body = s.robot();
+  ASSERT_TRUE(s.run_for(0.5)) << s.fall().cause;
+  EXPECT_LT(std::abs(s.joint_angles_true()[0] - jp.convenient[0]), 0.005);
+  body.arm->set_torque_limit(0, 1.0);
+  ASSERT_TRUE(s.run_for(0.5)) << s.fall().cause;
+  EXPECT_GT(std::abs(s.joint_angles_true()[0] - jp.convenient[0]), 0.05);
+  body.arm->set_torque_limit(0, std::numeric_limits<double>::infinity());
+  body.arm->set_target(jp.convenient);
+  ASSERT_TRUE(s.run_for(3.0)) << s.fall().cause;
+  EXPECT_LT(std::abs(s.joint_angles_true()[0] - jp.convenient[0]), 0.005);
+  EXPECT_THROW(body.arm->set_torque_limit(6, 1.0), core::InputError);
+  EXPECT_THROW(body.arm->set_torque_limit(0, -1.0), core::InputError);
+  EXPECT_THROW(body.arm->set_torque_limit(0, std::nan("")), core::InputError);
 }
 
 TEST(Faults, BadFaultTextSaysWhatIsWrong) {

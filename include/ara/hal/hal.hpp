@@ -93,6 +93,11 @@ class Arm {
   /// True while a trajectory or a target is still being approached.
   virtual bool moving() const = 0;
   virtual kinematics::JointVector joint_angles() const = 0;
+  /// The torque limit of one joint's servo (0-5; N m, clamped to its rated effort; infinity: the
+  /// effort). A limited servo still holds its target against smaller loads and yields to larger
+  /// ones: a touching-down foot's wrist is made compliant so that its magnets seat the sole flat.
+  /// Throws InputError on a bad joint or a negative or NaN limit.
+  virtual void set_torque_limit(int joint, double limit_nm) = 0;
 };
 
 /// One RGB-D frame: organised cloud in the optical frame, its colour, when it was taken, and the

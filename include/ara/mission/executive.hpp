@@ -64,6 +64,9 @@ struct MissionParams {
   double standoff_m = 0.0002;              // m, the guarded move aims the sole this far above the steel (the arm must not press it in)
   double guard_settle_s = 0.3;             // s, the arm settles this long before the sensors are read
   double guard_max_m = 0.02;               // m, how far it may move foot B in all
+  double seat_torque_nm = 1.0;             // N m, the swing foot's pitch joint (j6 next to foot B, j1 next to foot A) while its
+                                           // array engages: below the magnets' pull, so the sole seats flat on the steel
+                                           // (the two sensors measure roll, nothing measures pitch)
   int max_candidates = 40;                 // landings handed to the landing choice, best first
   int max_jumps = 8;
   double max_sim_time_s = 900.0;           // s of robot time: the outer safety net (status aborted)
