@@ -114,6 +114,8 @@ void MissionParams::validate() const {
   core::require_positive("mission.touch_tolerance_m", touch_tolerance_m);
   core::require_positive("mission.guard_max_m", guard_max_m);
   core::require_non_negative("mission.seat_torque_nm", seat_torque_nm);
+  core::require_non_negative("mission.relax_torque_nm", relax_torque_nm);
+  core::require_non_negative("mission.relax_s", relax_s);
   core::require_non_negative("mission.guard_settle_s", guard_settle_s);
   core::require_non_negative("mission.standoff_m", standoff_m);
   core::require_positive("mission.sensor_spacing_m", sensor_spacing_m);
@@ -386,6 +388,17 @@ struct Executive::Impl {
     return ok;
   }
 
+  // Both feet touched, the arm closes a chain between them: its servos, each holding its own target,
+  // strain against one another and can tilt a sole off its magnets. Limited to relax_torque_nm for
+  // relax_s they let go of that strain; then each holds where it is, at full torque.
+  void relax_chain() {
+    for (int j = 0; j < 6; ++j) body.arm->set_torque_limit(j, p.relax_torque_nm);
+    wait(p.relax_s);
+    body.arm->set_target(body.arm->joint_angles());
+    for (int j = 0; j < 6; ++j) body.arm->set_torque_limit(j, std::numeric_limits<double>::infinity());
+    wait(0.1);
+  }
+
   static planning::TimedTrajectory reversed(const planning::TimedTrajectory& t) {
     planning::TimedTrajectory r;
     const double T = t.t.empty() ? 0.0 : t.t.back();
@@ -543,6 +556,7 @@ struct Executive::Impl {
       const kinematics::JointVector q_land = body.arm->joint_angles();  // as seated
       rec.T_world_b_landed = estimate() * robot.a_to_b.forward(q_land);
       event("foot B touched: both sensors confirm the contact");
+      relax_chain();
       if (!magnet(Foot::a, MagnetMode::released)) return finish(false, "standing_not_released", "foot A's array did not lift");
       if (!follow("follower", *follower)) return finish(false, "motion", "the follower did not complete");
       guarded_touchdown(Foot::a);

@@ -64,6 +64,8 @@ struct MissionParams {
   double standoff_m = 0.0002;              // m, the guarded move aims the sole this far above the steel (the arm must not press it in)
   double guard_settle_s = 0.3;             // s, the arm settles this long before the sensors are read
   double guard_max_m = 0.02;               // m, how far it may move foot B in all
+  double relax_torque_nm = 3.0;            // N m, every joint while both feet are touched, for relax_s: the closed chain
+  double relax_s = 0.3;                    // lets go of its servos' strain before the standing foot is released
   double seat_torque_nm = 1.0;             // N m, the swing foot's pitch joint (j6 next to foot B, j1 next to foot A) while its
                                            // array engages: below the magnets' pull, so the sole seats flat on the steel
                                            // (the two sensors measure roll, nothing measures pitch)
