@@ -36,7 +36,7 @@ Eigen::AlignedBox2d bounds(const core::Region& r) {
   return b;
 }
 
-// Where foot A starts: on the largest level member, along its long axis, foot B's rear 2 cm in
+// Where foot A starts: on the world file's first level member, along its long axis, foot B's rear 2 cm in
 // from the edge behind; or at the given x, y, yaw on the level member under it.
 Eigen::Isometry3d start_pose(const world::World& w, const core::RobotFacts& facts, const MissionRunOptions& o) {
   const planning::JumpExecutionParams jp;
@@ -52,7 +52,7 @@ Eigen::Isometry3d start_pose(const world::World& w, const core::RobotFacts& fact
   }
   const world::Member* best = nullptr;
   for (const auto& m : w.members)
-    if (m.pose.linear().col(2).z() > 0.95 && (!best || m.face.area() > best->face.area())) best = &m;
+    if (m.pose.linear().col(2).z() > 0.95 && !best) best = &m;
   if (!best) throw core::InputError("mission: the world has no level member to start on");
   const Eigen::AlignedBox2d b = bounds(best->face);
   const int axis = b.sizes().x() >= b.sizes().y() ? 0 : 1;

@@ -24,7 +24,7 @@ class Segmenter;
 namespace ara::bench {
 
 struct MissionRunOptions {
-  std::optional<Eigen::Vector3d> start;  // x, y (world) and yaw (rad) of foot A; none: the largest level member's start
+  std::optional<Eigen::Vector3d> start;  // x, y (world) and yaw (rad) of foot A; none: the world file's first level member, at its end
   std::optional<std::string> goal;
   std::uint64_t seed = 1;
   std::vector<sim::Fault> faults;

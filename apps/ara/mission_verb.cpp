@@ -44,7 +44,7 @@ void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("mission", "the autonomous mission on the simulated robot: perceive, drive and inspect, jump, on to the next member");
   cmd->add_option("--world", a->world, "world file (worlds/*.yaml)")->required();
-  cmd->add_option("--start", a->start, "foot A's start: X Y YAW (world m, rad) on a level member (default: the largest level member's end)")->expected(3);
+  cmd->add_option("--start", a->start, "foot A's start: X Y YAW (world m, rad) on a level member (default: the world file's first level member, at its end)")->expected(3);
   cmd->add_option("--goal", a->goal, "a member to reach (default: visit every member the route reaches)");
   cmd->add_option("--seed", a->o.seed, "sensor noise, as-built error and planner seed")->capture_default_str();
   cmd->add_option("--fault", a->faults, "inject kind[:foot|:joint][:value][@time] (as ara sim)");

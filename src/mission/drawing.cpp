@@ -41,6 +41,25 @@ bool fits_footprint(const core::Region& face, double half_width) {
   return false;
 }
 
+// A point the swinging foot can come to from member m's side: in front of m's face plane, or off
+// the face beyond its edge (a step down past the end of a plate). A point behind the face and under
+// it can only be reached around the member's edge, which an inch-worm step cannot do.
+bool reachable_from(const DrawnMember& m, const Eigen::Vector3d& p, double tol) {
+  const Eigen::Vector3d q = m.T_world_member.inverse() * p;
+  if (q.z() >= -tol) return true;
+  const Eigen::Vector2d uv = q.head<2>();
+  return !m.face.contains(uv) && m.face.distance_to_boundary(uv) > tol;
+}
+
+bool in_front(const DrawnMember& m, const Eigen::Vector3d& p, double tol) { return (m.T_world_member.inverse() * p).z() >= -tol; }
+
+// The centre of a member's face (of its outline's bounding box), in the world.
+Eigen::Vector3d centre(const DrawnMember& m) {
+  Eigen::AlignedBox2d box;
+  for (const auto& v : m.face.outline) box.extend(v);
+  return m.T_world_member * Eigen::Vector3d(box.center().x(), box.center().y(), 0.0);
+}
+
 }  // namespace
 
 int Drawing::find(const std::string& name) const {
@@ -71,9 +90,20 @@ void connect(Drawing& d, const DrawingParams& p) {
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
       double best = std::numeric_limits<double>::infinity();
+      Eigen::Vector3d pa = Eigen::Vector3d::Zero(), pb = Eigen::Vector3d::Zero();
       for (const auto& a : rims[i])
-        for (const auto& b : rims[j]) best = std::min(best, (a - b).squaredNorm());
-      if (std::sqrt(best) < p.link_gap_m) {
+        for (const auto& b : rims[j])
+          if ((a - b).squaredNorm() < best) best = (a - b).squaredNorm(), pa = a, pb = b;
+      // Near, and a step or a concave corner. Parallel faces (a step past a plate's end): each one's
+      // nearest edge in front of the other's plane or beyond its edge. Faces at an angle (floor and
+      // wall): each one's centre in front of the other's plane, so a web under its flange is not
+      // linked to the flange's top face, nor to a plate beyond the girder's end.
+      if (std::sqrt(best) >= p.link_gap_m) continue;
+      const DrawnMember &mi = d.members[i], &mj = d.members[j];
+      const bool parallel = std::abs(mi.T_world_member.linear().col(2).dot(mj.T_world_member.linear().col(2))) > 0.9;
+      const bool linked = parallel ? reachable_from(mi, pb, 0.005) && reachable_from(mj, pa, 0.005)
+                                   : in_front(mi, centre(mj), 0.02) && in_front(mj, centre(mi), 0.02);
+      if (linked) {
         d.links[i].push_back(static_cast<int>(j));
         d.links[j].push_back(static_cast<int>(i));
       }

@@ -492,7 +492,13 @@ struct Executive::Impl {
   // the mobile configuration on the new member; a failed contact retreats and re-plans without that
   // candidate; nothing is released before the other foot reports touched.
   bool jump(int from_member, int target_member, std::vector<planning::LandingCandidate> world_candidates) {
-    enter(Mode::inchworm, fmt::format("inch-worm towards '{}'", ex.drawing_.members[target_member].name));
+    {
+      const Eigen::Isometry3d T = estimate();
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& c : world_candidates) nearest = std::min(nearest, (T.inverse() * c.pose.translation()).head<2>().norm());
+      enter(Mode::inchworm, fmt::format("inch-worm towards '{}' from ({:.3f}, {:.3f}): {} landings, the nearest {:.2f} m away",
+                                        ex.drawing_.members[target_member].name, T.translation().x(), T.translation().y(), world_candidates.size(), nearest));
+    }
     JumpRecord rec;
     rec.t_start = now();
     rec.from = from_member >= 0 ? ex.drawing_.members[from_member].name : "";

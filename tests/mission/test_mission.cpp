@@ -2,12 +2,15 @@
 // whole missions on the MuJoCo robot (ara::bench::run_mission) with and without injected faults.
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <set>
 
 #include "ara/core/error.hpp"
 #include "ara/core/robot_facts.hpp"
 #include "ara/inspection/segnet.hpp"
+#include "ara/kinematics/ik.hpp"
 #include "ara/kinematics/robot_model.hpp"
+#include "ara/planning/jump_executor.hpp"
 #include "ara/mission/drawing.hpp"
 #include "ara/mission/executive.hpp"
 #include "ara/world/world.hpp"
@@ -53,19 +56,48 @@ TEST(Drawing, LinksStandableAndRoute) {
   // The 0.12 m wide stiffener cannot hold a 0.24 m wide foot; the flanges, web and plate can.
   EXPECT_FALSE(d.members[stiffener].standable);
   for (int m : {deck, web, bottom, lower}) EXPECT_TRUE(d.members[m].standable) << d.members[m].name;
-  // The deck reaches the lower plate (2 cm apart across the step) and the web (their edges meet);
-  // the bottom flange is 0.42 m below the deck: not linked to it.
+  // The deck reaches the lower plate (a step 2 cm past its end, 7 cm down). The web lies under the
+  // deck (behind its plane, within its outline): a foot would have to go around the flange's edge,
+  // so they are not linked although their edges meet; nor are the web and the plate beyond the
+  // girder's end (the web's centre is behind the plate's plane). The web and the bottom flange meet
+  // in a concave corner, like the two slabs. The bottom flange is 0.42 m below the deck.
   auto linked = [&](int a, int b) { return std::count(d.links[a].begin(), d.links[a].end(), b) == 1; };
   EXPECT_TRUE(linked(deck, lower));
-  EXPECT_TRUE(linked(deck, web));
+  EXPECT_TRUE(linked(lower, deck));
+  EXPECT_FALSE(linked(deck, web));
+  EXPECT_FALSE(linked(lower, web));
+  EXPECT_TRUE(linked(web, bottom));
   EXPECT_FALSE(linked(deck, bottom));
-  // The route from the deck visits every standable member once and never a stiffener.
-  const std::vector<int> route = mission::plan_route(d, deck);
-  EXPECT_EQ(route.front(), deck);
-  EXPECT_EQ(std::set<int>(route.begin(), route.end()), (std::set<int>{deck, web, bottom, lower}));
-  // With a goal: the shortest chain.
+  // The route from the deck visits every member it can reach once and never a stiffener.
+  EXPECT_EQ(mission::plan_route(d, deck), (std::vector<int>{deck, lower}));
+  const std::vector<int> from_web = mission::plan_route(d, web);
+  EXPECT_EQ(std::set<int>(from_web.begin(), from_web.end()), (std::set<int>{web, bottom}));
+  // With a goal: the shortest chain, none to a member out of reach.
   EXPECT_EQ(mission::plan_route(d, deck, lower), (std::vector<int>{deck, lower}));
-  EXPECT_EQ(mission::plan_route(d, deck, bottom), (std::vector<int>{deck, web, bottom}));
+  EXPECT_TRUE(mission::plan_route(d, deck, bottom).empty());
+  // The two slabs: the floor and the wall form a concave corner.
+  const mission::Drawing s = bench::drawing_of(slabs(), facts(), 0.0, 0.0, 1);
+  EXPECT_EQ(s.links[s.find("floor_slab")], (std::vector<int>{s.find("wall_slab")}));
+}
+
+// Why the girder's step is out of reach (README, the mission): with models/ara.urdf's limits (J2
+// turns 160 deg, the pitch joints about 60 deg each way) foot B reaches a landing 7 cm down ahead of
+// foot A only 0.15-0.36 m ahead and 0.1-0.2 m to a side, turned 45-70 deg; a landing past the
+// girder's end needs 0.37 m or more (foot A's 0.14 m half-length, 2 cm clearance, the 2 cm gap,
+// foot B's half-length and the margins). No yaw in 16 and no side offset reaches 0.38 m ahead.
+TEST(Reach, AStepDownAheadEndsWithinAboutAThirdOfAMetre) {
+  const planning::JumpExecutionParams jp;
+  const kinematics::IkSolver ik(robot().a_to_b);
+  auto reachable = [&](double x, double y, double yaw) {
+    const Eigen::Isometry3d T = Eigen::Translation3d(x, y, -0.07) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+    return !ik.solve_all(T, jp.convenient, 60, 20).solutions.empty();
+  };
+  EXPECT_TRUE(reachable(0.32, 0.10, std::numbers::pi / 4));
+  int mirrored = 0;  // and on the other side
+  for (int k = 0; k < 16; ++k) mirrored += reachable(0.32, -0.10, k * std::numbers::pi / 8);
+  EXPECT_GE(mirrored, 2);
+  for (double y = -0.3; y <= 0.3 + 1e-9; y += 0.05)
+    for (int k = 0; k < 16; ++k) EXPECT_FALSE(reachable(0.38, y, k * std::numbers::pi / 8)) << y << " " << k;
 }
 
 TEST(Drawing, MemberAtAndEnvironment) {

@@ -24,7 +24,10 @@ struct DrawnMember {
 
 struct Drawing {
   std::vector<DrawnMember> members;
-  /// links[i]: the members whose faces come within `link_gap_m` of member i's (a foot can step across).
+  /// links[i]: the members whose faces come within `link_gap_m` of member i's and that a foot can
+  /// step across to: a step past a plate's end (parallel faces) or a concave corner (each face's
+  /// centre in front of the other's plane); never around an edge to a face behind, such as a web
+  /// under its flange.
   std::vector<std::vector<int>> links;
   localization::MarkerMap markers;
   int find(const std::string& name) const;  // -1 when absent
