@@ -228,6 +228,8 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
   mp.drive.set_wheels(facts.wheels);
   mp.jump.footprint_length = facts.footprint_length;
   mp.jump.footprint_width = facts.footprint_width;
+  mp.foot_body_length_m = facts.foot_body.x();
+  mp.foot_body_width_m = facts.foot_body.y();
   mp.max_sim_time_s = o.max_sim_time_s;
   mp.seed = o.seed;
   std::mt19937_64 rng(core::mix64(o.seed ^ 0x57a27ULL));

@@ -36,6 +36,12 @@ Odometry::Odometry(const DriveParams& params, const Pose2& start) : p_(params) {
   P_ = Eigen::Vector4d(1e-8, 1e-8, 1e-8, 1e-4).asDiagonal();  // the start is known; the bias is not
 }
 
+void Odometry::reset_pose(const Pose2& start) {
+  x_.head<3>() << start.x, start.y, start.phi;
+  const double bias_var = P_(3, 3);
+  P_ = Eigen::Vector4d(1e-8, 1e-8, 1e-8, bias_var).asDiagonal();
+}
+
 void Odometry::correct(const Pose2& z, double sigma_xy, double sigma_phi) {
   if (!std::isfinite(z.x) || !std::isfinite(z.y) || !std::isfinite(z.phi) || !(sigma_xy > 0) || !(sigma_phi > 0)) return;
   Eigen::Matrix<double, 3, 4> H = Eigen::Matrix<double, 3, 4>::Zero();
@@ -47,6 +53,14 @@ void Odometry::correct(const Pose2& z, double sigma_xy, double sigma_phi) {
   x_ += K * r;
   x_[2] = wrap_angle(x_[2]);
   P_ = (Eigen::Matrix4d::Identity() - K * H) * P_;
+}
+
+void Odometry::move_by(double dx, double dy, double sigma_m) {
+  if (!std::isfinite(dx) || !std::isfinite(dy) || !std::isfinite(sigma_m)) return;
+  x_[0] += dx;
+  x_[1] += dy;
+  P_(0, 0) += sigma_m * sigma_m;
+  P_(1, 1) += sigma_m * sigma_m;
 }
 
 void Odometry::update(long ticks_left, long ticks_right, double gyro, double dt) {
@@ -80,6 +94,9 @@ void Odometry::update(long ticks_left, long ticks_right, double gyro, double dt)
   const double r_enc = (std::numbers::sqrt2 * (p_.slip_sigma * std::max(std::abs(d_l), std::abs(d_r)) + per_tick)) / (p_.track * dt);
   const Eigen::Vector4d H(0, 0, 0, -1);
   const double S = H.dot(P_ * H) + r_enc * r_enc;
+  // Gated at 3 sigma: wheels skidding through a turn in place (or slipping) turn far more than the
+  // body does, and their rate is then no measurement of the gyro's bias.
+  if (innovation * innovation > 9.0 * S) return;
   const Eigen::Vector4d K = P_ * H / S;
   x_ += K * innovation;
   P_ = (Eigen::Matrix4d::Identity() - K * H.transpose()) * P_;

@@ -116,6 +116,17 @@ void MissionParams::validate() const {
   core::require_non_negative("mission.seat_torque_nm", seat_torque_nm);
   core::require_non_negative("mission.relax_torque_nm", relax_torque_nm);
   core::require_non_negative("mission.relax_s", relax_s);
+  core::require_positive("mission.foot_body_length_m", foot_body_length_m);
+  core::require_positive("mission.foot_body_width_m", foot_body_width_m);
+  core::require_non_negative("mission.turn_clearance_m", turn_clearance_m);
+  core::require_positive("mission.turn_rate", turn_rate);
+  core::require_positive("mission.turn_gain", turn_gain);
+  core::require_positive("mission.turn_accel", turn_accel);
+  core::require_positive("mission.inspect_range_m", inspect_range_m);
+  core::require_positive("mission.turn_tolerance_rad", turn_tolerance_rad);
+  core::require_positive("mission.turn_frame_rad", turn_frame_rad);
+  core::require_positive("mission.turn_timeout_s", turn_timeout_s);
+  core::require_positive("mission.turn_position_sigma_m", turn_position_sigma_m);
   core::require_non_negative("mission.guard_settle_s", guard_settle_s);
   core::require_non_negative("mission.standoff_m", standoff_m);
   core::require_positive("mission.sensor_spacing_m", sensor_spacing_m);
@@ -210,7 +221,7 @@ struct Executive::Impl {
   }
   void rebase(const Eigen::Isometry3d& T_world_base) {
     T_world_surface = T_world_base;
-    odometry = control::Odometry(p.drive, {});
+    odometry.reset_pose({});  // the gyro bias learnt so far stays
     const hal::WheelTicks k = body.drive->ticks(Foot::a);
     odometry.set_ticks(static_cast<long>(k.left), static_cast<long>(k.right));
   }
@@ -263,7 +274,7 @@ struct Executive::Impl {
     for (int v = 0; v < K.height; ++v)
       for (int u = 0; u < K.width; ++u) {
         const Eigen::Vector3d pc = f.cloud.at(2 * u, 2 * v).cast<double>();
-        if (!pc.allFinite()) continue;
+        if (!pc.allFinite() || pc.norm() > p.inspect_range_m) continue;
         bool on_plane = false;
         for (const auto& s : planes)
           if (std::abs(s.normal.dot(pc - s.centroid)) < p.plane_tolerance_m) {
@@ -669,6 +680,99 @@ struct Executive::Impl {
     return alive && !faulted;
   }
 
+  // ---- mobile: turning in place ----
+  // The pair of feet skid-steers about the midpoint between them (foot B is |mobile.x| behind foot A):
+  // foot A's pose after turning that midpoint by `a` from the odometry pose q.
+  control::Pose2 turned(const control::Pose2& q, double a) const {
+    const double half = -0.5 * p.jump.mobile.translation().x();  // foot A ahead of the midpoint
+    const double cx = q.x - half * std::cos(q.phi), cy = q.y - half * std::sin(q.phi);
+    return {cx + half * std::cos(q.phi + a), cy + half * std::sin(q.phi + a), q.phi + a};
+  }
+  // Both feet's bodies over the drawn face (with turn_clearance_m) at every 5 degrees of the turn.
+  bool turn_fits(int member, double dphi) const {
+    const control::Pose2 q0 = odometry.pose();
+    const DrawnMember& dm = ex.drawing_.members[member];
+    const double hl = 0.5 * p.foot_body_length_m, hw = 0.5 * p.foot_body_width_m;
+    const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(dphi) / (5 * std::numbers::pi / 180))));
+    for (int k = 0; k <= steps; ++k) {
+      const control::Pose2 q = turned(q0, dphi * k / steps);
+      const Eigen::Isometry3d T_a = T_world_surface * Eigen::Translation3d(q.x, q.y, 0.0) * Eigen::AngleAxisd(q.phi, Eigen::Vector3d::UnitZ());
+      for (const Eigen::Isometry3d& T : {T_a, Eigen::Isometry3d(T_a * p.jump.mobile)})
+        for (double a : {-1.0, 1.0})
+          for (double b : {-1.0, 1.0}) {
+            const Eigen::Vector3d c = member_inverse[member] * (T * Eigen::Vector3d(a * hl, b * hw, 0));
+            if (!dm.face.contains(c.head<2>()) || dm.face.distance_to_boundary(c.head<2>()) < p.turn_clearance_m) return false;
+          }
+    }
+    return true;
+  }
+  // The position the turn's geometry gives for `done` rad turned since q0 (the encoders see none of
+  // it); its uncertainty grows by turn_position_sigma_m over each radius-long arc.
+  void follow_turn(const control::Pose2& q0, double done) {
+    const control::Pose2 q = odometry.pose(), geometric = turned(q0, done);
+    const double arc = std::hypot(geometric.x - q.x, geometric.y - q.y) / std::max(1e-3, -0.5 * p.jump.mobile.translation().x());
+    odometry.move_by(geometric.x - q.x, geometric.y - q.y, p.turn_position_sigma_m * std::sqrt(arc));
+  }
+  // Turns in place by dphi (rad) on the gyro-fused heading, a frame every turn_frame_rad. The wheels'
+  // encoders cannot see the skid, so the position is set from the turn's geometry (about the
+  // midpoint) once it ends; the markers correct what that misses.
+  bool turn(int member, double dphi, const std::string& why) {
+    if (!turn_fits(member, dphi)) {
+      event(fmt::format("{}: no room to turn on '{}' (a foot would leave the face)", why, ex.drawing_.members[member].name));
+      return true;
+    }
+    enter(Mode::mobile, fmt::format("{}: turning {:.0f} deg in place on '{}'", why, dphi * 180 / std::numbers::pi, ex.drawing_.members[member].name));
+    const control::Pose2 q0 = odometry.pose();
+    const double dt = 1.0 / p.control_rate_hz, t0 = now();
+    const double per_wheel = 1.0 / p.drive.wheel_radius;
+    double done = 0.0, last_frame = 0.0, phi = q0.phi;  // turned so far (unwrapped), rad
+    double omega = 0.0;                                  // commanded turn rate, ramped
+    bool reached = false;
+    while (alive && !faulted && now() - t0 < p.turn_timeout_s) {
+      if (!wait(dt)) break;
+      odometry_step(dt);
+      if (!magnets_healthy()) break;
+      done += control::wrap_angle(odometry.pose().phi - phi);
+      phi = odometry.pose().phi;
+      follow_turn(q0, done);
+      const double err = dphi - done;
+      if (std::abs(err) < p.turn_tolerance_rad) {
+        reached = true;
+        break;
+      }
+      double vl = 0, vr = 0;
+      const double want = std::clamp(p.turn_gain * err, -p.turn_rate, p.turn_rate);
+      omega = std::clamp(want, omega - p.turn_accel * dt, omega + p.turn_accel * dt);
+      control::mix(0.0, omega, p.drive, vl, vr);
+      body.drive->command(Foot::a, vl * per_wheel, vr * per_wheel);
+      body.drive->command(Foot::b, -vr * per_wheel, -vl * per_wheel);
+      if (std::abs(done - last_frame) >= p.turn_frame_rad) {
+        last_frame = done;
+        look();
+      }
+    }
+    body.drive->command(Foot::a, 0, 0);
+    body.drive->command(Foot::b, 0, 0);
+    if (!alive || faulted) return false;
+    for (double t = 0; t < 0.5 && wait(dt); t += dt) {  // settle, integrating the gyro as it does
+      odometry_step(dt);
+      done += control::wrap_angle(odometry.pose().phi - phi);
+      phi = odometry.pose().phi;
+      follow_turn(q0, done);
+    }
+    event(fmt::format("{}: turned {:.1f} deg{}", why, done * 180 / std::numbers::pi, reached ? "" : " (timed out)"));
+    look();
+    return true;
+  }
+
+  // A full turn in place, frames all the way: the camera, looking down ahead, sees the face around
+  // and behind (all but a disc about the robot, which the lane's frames saw). One way round:
+  // reversing the skid jolts the feet.
+  bool survey(int member) {
+    if (!p.survey) return true;
+    return turn(member, 2 * std::numbers::pi, "survey");
+  }
+
   void run(std::optional<std::string> goal) {
     const auto n = ex.drawing_.members.size();
     report().members.assign(n, {});
@@ -676,7 +780,17 @@ struct Executive::Impl {
     enter(Mode::start, "arrays untouched, settling");
     body.magnets->command(Foot::a, MagnetMode::untouched);
     body.magnets->command(Foot::b, MagnetMode::untouched);
-    if (!wait(p.settle_s) || !magnets_healthy()) return end(MissionStatus::aborted);
+    // Settling at rest: the odometry learns the gyro's bias (the wheels say the turn rate is 0).
+    {
+      const hal::WheelTicks k = body.drive->ticks(Foot::a);
+      odometry.set_ticks(static_cast<long>(k.left), static_cast<long>(k.right));
+    }
+    const double dt = 1.0 / p.control_rate_hz;
+    for (double t = 0; t < p.settle_s; t += dt) {
+      if (!wait(dt)) return end(MissionStatus::aborted);
+      odometry_step(dt);
+    }
+    if (!magnets_healthy()) return end(MissionStatus::aborted);
     rebase(estimate());
     enter(Mode::localise, "first frame: markers, switching decision, inspection");
     look();
@@ -709,6 +823,8 @@ struct Executive::Impl {
       look();
       while (next < report().route.size() && report().members[report().route[next]].visited) ++next;
       if (next >= report().route.size()) {
+        // The last member: a survey where it is level (a turn on a wall would fight gravity).
+        if (std::abs(T_world_surface.linear().col(2).z()) > 0.9 && !survey(current)) break;
         enter(Mode::done, "every member of the route visited");
         return end(MissionStatus::completed);
       }
@@ -739,6 +855,7 @@ struct Executive::Impl {
         const double ahead = (estimate().inverse() * found.front().pose).translation().x();
         if (ahead > p.reach_m + 0.01 && !drive_straight(current, ahead - p.reach_m, false, "approach")) break;
       }
+      if (!survey(current)) break;
       enter(Mode::perceive, fmt::format("within reach of '{}': a fresh frame of its plane", ex.drawing_.members[target].name));
       look();
       onto_fresh_plane(target, found);

@@ -130,6 +130,8 @@ struct Simulation::Impl {
   std::array<double, 6> lag_tau{};
 
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero(), accel_bias = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro_angle = Eigen::Vector3d::Zero(), gyro_angle_at_read = Eigen::Vector3d::Zero();  // rad, integrated true rate
+  double gyro_read_at = 0.0;  // s, the last IMU read
   std::unique_ptr<world::RgbdCamera> camera;
   std::uint64_t frames = 0;
 
@@ -431,6 +433,7 @@ struct Simulation::Impl {
     update_arm_reference();
     servo();
     mj_step(m, d);
+    for (int k = 0; k < 3; ++k) gyro_angle[k] += d->sensordata[gyro_adr + k] * m->opt.timestep;
     detect_fall();
     if (observer) observer();
   }
@@ -446,13 +449,18 @@ struct Simulation::Impl {
 
   hal::ImuSample imu() {
     hal::ImuSample s;
+    // The rate is the mean since the last read (the IMU integrates its gyro at the physics rate, as
+    // a delta-angle output does): a 50 Hz reader of a skidding turn's fast oscillation aliases otherwise.
+    const double span = d->time - gyro_read_at;
     for (int k = 0; k < 3; ++k) {
-      s.angular_rate[k] = d->sensordata[gyro_adr + k] + gyro_bias[k] + p.gyro_noise_rad_s * normal(rng);
+      const double rate = span > 0 ? (gyro_angle[k] - gyro_angle_at_read[k]) / span : d->sensordata[gyro_adr + k];
+      gyro_angle_at_read[k] = gyro_angle[k];
+      s.angular_rate[k] = rate + gyro_bias[k] + p.gyro_noise_rad_s * normal(rng);
       s.acceleration[k] = d->sensordata[accel_adr + k] + accel_bias[k] + p.accel_noise_m_s2 * normal(rng);
     }
     const mjtNum* q = d->sensordata + quat_adr;
     s.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-    s.stamp_s = d->time;
+    s.stamp_s = gyro_read_at = d->time;
     return s;
   }
 

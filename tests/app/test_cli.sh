@@ -116,7 +116,7 @@ expect_jq sim-drive '.outcome == "completed" and (.drive.commanded_m - 0.58 | fa
 # names both members and the pictures are written.
 "$ara" --json mission --world "$src/worlds/two_slabs.yaml" --out "$tmp/mission" --threads 1 >"$tmp/mission.json" 2>/dev/null
 expect_jq mission '(.status == "completed" or .status == "aborted" or .status == "stuck") and .fell == false and (.members | length == 2)
-  and .jumps.attempted >= 1 and .sim_time_s > 5 and (.events | length > 5) and .localization_error_mm.median < 10' "$tmp/mission.json"
+  and .jumps.attempted >= 1 and .sim_time_s > 5 and (.events | length > 5) and .localization_error_mm.median < 20' "$tmp/mission.json"
 [ -s "$tmp/mission/report.json" ] && [ -s "$tmp/mission/top.png" ] && [ -s "$tmp/mission/oblique.png" ] && [ -s "$tmp/mission/timeline.png" ] \
   && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL mission wrote no report or pictures"; }
 expect mission-goal-bad 2 "the goal 'nowhere' is not a member of the world (floor_slab, wall_slab)" -- "$ara" mission --world "$src/worlds/two_slabs.yaml" --out "$tmp/mission_bad" --goal nowhere --threads 1

@@ -62,6 +62,35 @@ TEST(Odometry, FusesEncodersAndGyroAgainstSlipAndBias) {
   EXPECT_LT(ekf_err, 0.05);  // 3 m driven with 1 % slip noise
 }
 
+// A turn in place that skids: the wheels turn three times as far as the body (which the gyro
+// measures). The bias learnt at rest must survive it (the skid's encoder rate is gated out), the
+// heading follow the gyro, and reset_pose keep the bias while move_by adds the skid's displacement.
+TEST(Odometry, ASkiddingTurnDoesNotCorruptTheGyroBias) {
+  DriveParams d;
+  Odometry ekf(d, {});
+  const double bias = 0.004, per_tick = 2 * std::numbers::pi * d.wheel_radius / d.encoder_ticks;
+  for (int i = 0; i < 200; ++i) ekf.update(0, 0, bias, 0.01);  // 2 s at rest
+  EXPECT_NEAR(ekf.gyro_bias(), bias, 2e-4);
+  const double rate = 0.2;  // rad/s, the body's; the wheels say 0.6
+  double wheel = 0;
+  for (int i = 1; i <= 1000; ++i) {  // 10 s: 2 rad
+    wheel += 3 * rate * 0.01 * d.track / 2;
+    const long t = std::lround(wheel / per_tick);
+    ekf.update(-t, t, rate + bias, 0.01);
+  }
+  EXPECT_NEAR(ekf.gyro_bias(), bias, 2e-4);
+  EXPECT_NEAR(std::remainder(ekf.pose().phi - 2.0, 2 * std::numbers::pi), 0.0, 0.01);
+  ekf.move_by(0.1, -0.05, 0.01);
+  EXPECT_NEAR(ekf.pose().x, 0.1, 1e-9);
+  EXPECT_NEAR(ekf.pose().y, -0.05, 1e-9);
+  EXPECT_GT(ekf.covariance()(0, 0), 0.9e-4);
+  ekf.reset_pose({1.0, 2.0, 0.5});
+  EXPECT_NEAR(ekf.pose().x, 1.0, 1e-12);
+  EXPECT_NEAR(ekf.pose().phi, 0.5, 1e-12);
+  EXPECT_NEAR(ekf.gyro_bias(), bias, 2e-4);
+  EXPECT_LT(ekf.covariance()(0, 0), 1e-7);
+}
+
 TEST(Tracking, EveryPathWithinFiveMillimetresRms) {
   for (const char* name : {"straight", "arc", "s-curve", "lawnmower"})
     for (Tracker tr : {Tracker::mixed_pid, Tracker::kanayama}) {

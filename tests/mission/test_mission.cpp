@@ -155,14 +155,23 @@ TEST(Mission, TwoSlabsFloorToWallCompletes) {
   // The robot drove up to the wall on the floor: foot A's true x grew from its start by the lane
   // and the approach (0.3 to 0.45 m; the wall is at 0.8).
   EXPECT_GT(r.samples.back().foot_a.x() - r.samples.front().foot_a.x(), 0.3);
-  // The executive's belief against the truth (the start is given to it 5 mm / 0.5 deg off).
-  EXPECT_LT(j["localization_error_mm"]["median"].get<double>(), 10.0);
-  EXPECT_LT(j["localization_error_mm"]["max"].get<double>(), 25.0);
+  // The executive's belief against the truth (the start is given to it 5 mm / 0.5 deg off). The
+  // survey's turn in place is localised by the gyro and the turn's geometry (about the feet's
+  // midpoint), which the skid misses by 1-2 cm.
+  EXPECT_LT(j["localization_error_mm"]["median"].get<double>(), 20.0);
+  EXPECT_LT(j["localization_error_mm"]["max"].get<double>(), 40.0);
   EXPECT_GE(j["marker_fixes"].get<int>(), 1);
-  // Where the camera looked, the map agrees with the true corrosion (the CNN's own IoU is ~0.7).
+  // The survey turned a full turn in place before the jump: the camera saw the floor behind the
+  // start, which the lane (looking ahead) cannot (without it: 33 %).
+  int turns = 0;
+  for (const auto& e : j["events"]) turns += e["what"].get<std::string>().find("survey: turned 35") != std::string::npos;
+  EXPECT_EQ(turns, 1);
+  EXPECT_GT(member(j, "floor_slab")["coverage"].get<double>(), 0.45);
+  // Where the camera looked, the map agrees with the true corrosion (the CNN's own IoU is ~0.7 on
+  // near views; the survey's are up to 1 m away and oblique).
   EXPECT_GT(member(j, "wall_slab")["coverage"].get<double>(), 0.3);
   EXPECT_GT(member(j, "wall_slab")["defect_iou"].get<double>(), 0.5);
-  EXPECT_GT(member(j, "floor_slab")["defect_iou"].get<double>(), 0.5);
+  EXPECT_GT(member(j, "floor_slab")["defect_iou"].get<double>(), 0.4);
 }
 
 // A fault the magnet controllers detect (a stuck distance sensor on either foot while driving)

@@ -42,6 +42,9 @@ struct DriveParams {
 class Odometry {
  public:
   Odometry(const DriveParams& params, const Pose2& start);
+  /// A new origin (the pose known exactly, e.g. after a jump): the pose is set and its covariance
+  /// cleared; the gyro bias learnt so far, and its variance, are kept.
+  void reset_pose(const Pose2& start);
   /// One step from the encoder counts and the gyro reading; no allocation.
   void update(long ticks_left, long ticks_right, double gyro, double dt);
   /// The encoders' counts now, so that the next update() counts from them (after a reset or when
@@ -50,6 +53,9 @@ class Odometry {
   /// A Kalman update with an absolute pose (a marker fix) of standard deviations sigma_xy (m) and
   /// sigma_phi (rad); ignored when not finite. No allocation.
   void correct(const Pose2& measured, double sigma_xy, double sigma_phi);
+  /// A displacement the encoders did not see (a skid-steered turn about a point other than foot A's
+  /// axle), known to sigma_m (m, each axis): added to the position and its covariance. Ignored when not finite.
+  void move_by(double dx, double dy, double sigma_m);
   Pose2 pose() const { return {x_[0], x_[1], x_[2]}; }
   double gyro_bias() const { return x_[3]; }
   const Eigen::Matrix4d& covariance() const { return P_; }

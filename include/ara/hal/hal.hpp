@@ -44,7 +44,8 @@ class Drive {
   virtual int ticks_per_revolution() const = 0;
 };
 
-/// One IMU sample, in the IMU's frame (foot A's base frame): rate (rad/s), specific force (m/s^2,
+/// One IMU sample, in the IMU's frame (foot A's base frame): rate (rad/s, the mean since the previous
+/// read, as a delta-angle output gives it), specific force (m/s^2,
 /// gravity included, as an accelerometer reads it) and the attitude estimate the IMU reports.
 struct ImuSample {
   Eigen::Vector3d angular_rate = Eigen::Vector3d::Zero();

@@ -69,6 +69,20 @@ struct MissionParams {
   double seat_torque_nm = 1.0;             // N m, the swing foot's pitch joint (j6 next to foot B, j1 next to foot A) while its
                                            // array engages: below the magnets' pull, so the sole seats flat on the steel
                                            // (the two sensors measure roll, nothing measures pitch)
+  // Survey of each member: after its first lane the robot turns round in place, drives back to the
+  // face's other end and turns again, so the camera (looking ahead) sees the face behind the start.
+  bool survey = true;
+  double foot_body_length_m = 0.19;        // m, robot.yaml's foot_body: what must stay over the face in a turn
+  double foot_body_width_m = 0.21;
+  double turn_clearance_m = 0.01;          // m, of the feet's bodies from the drawn face's edges during a turn
+  double turn_rate = 0.6;                  // rad/s, the wheel speeds' commanded turn rate (the skid turns slower)
+  double turn_gain = 2.0;                  // 1/s, on the heading error (gyro-fused odometry)
+  double inspect_range_m = 0.8;            // m, pixels farther from the camera are not mapped (too few pixels per cell)
+  double turn_accel = 0.5;                 // rad/s^2, the commanded turn rate's ramp
+  double turn_tolerance_rad = 0.02;        // the heading is reached
+  double turn_frame_rad = 0.35;            // a frame every this much turn
+  double turn_timeout_s = 60;              // s, per turn
+  double turn_position_sigma_m = 0.01;     // m, of foot A's position set from a turn's geometry
   int max_candidates = 40;                 // landings handed to the landing choice, best first
   int max_jumps = 8;
   double max_sim_time_s = 900.0;           // s of robot time: the outer safety net (status aborted)
