@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "ara/core/error.hpp"
 #include "ara/core/random.hpp"
@@ -129,30 +130,42 @@ cv::Scalar mode_colour(int mode) {
   }
 }
 
-// The structure seen along `view` (world to image: x right, y up after projection), the members
-// filled, the robot's defect maps laid on them, the path of foot A coloured by mode, jump points.
-void draw_structure(const std::string& path, const world::World& w, const mission::MissionReport& rep, const mission::Drawing& drawing,
-                    const std::vector<MissionSample>& samples, const Eigen::Matrix3d& view, const std::string& title) {
-  auto project = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d((view * p).x(), (view * p).y()); };
+// A view of the structure: `view` turns the world so that its x is right and its y up on the
+// image; `box` is the projected extent to fit.
+struct Canvas {
+  Eigen::Matrix3d view;
+  Eigen::AlignedBox2d box;
+  int W, H, margin;
+  double scale;
+  Canvas(const Eigen::Matrix3d& v, const Eigen::AlignedBox2d& b, int w, int h, int m = 40) : view(v), box(b), W(w), H(h), margin(m) {
+    scale = std::min((W - 2 * margin) / std::max(1e-6, box.sizes().x()), (H - 2 * margin - 30) / std::max(1e-6, box.sizes().y()));
+  }
+  Eigen::Vector2d project(const Eigen::Vector3d& p) const { return (view * p).head<2>(); }
+  cv::Point px(const Eigen::Vector3d& p) const {
+    const Eigen::Vector2d q = project(p);
+    return {static_cast<int>(margin + (q.x() - box.min().x()) * scale), static_cast<int>(H - margin - (q.y() - box.min().y()) * scale)};
+  }
+};
+
+Eigen::AlignedBox2d extent(const world::World& w, const Eigen::Matrix3d& view) {
   Eigen::AlignedBox2d box;
   for (const auto& m : w.members)
-    for (const auto& v : m.face.outline) box.extend(project(m.pose * Eigen::Vector3d(v.x(), v.y(), 0)));
-  const int W = 1000, H = 760, margin = 50;
-  const double scale = std::min((W - 2 * margin) / box.sizes().x(), (H - 2 * margin - 30) / box.sizes().y());
-  auto px = [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector2d q = project(p);
-    return cv::Point(static_cast<int>(margin + (q.x() - box.min().x()) * scale), static_cast<int>(H - margin - (q.y() - box.min().y()) * scale));
-  };
-  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
-  // Members, far first (by depth along the view's z).
+    for (const auto& v : m.face.outline) box.extend((view * (m.pose * Eigen::Vector3d(v.x(), v.y(), 0))).head<2>());
+  return box;
+}
+
+// The members, far first (by depth along the view's z), with the robot's defect maps laid on them.
+cv::Mat draw_members(const Canvas& cv_, const world::World& w, const mission::MissionReport& rep, const mission::Drawing& drawing) {
+  cv::Mat img(cv_.H, cv_.W, CV_8UC3, cv::Scalar(255, 255, 255));
   std::vector<int> order(w.members.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return (view * w.members[a].pose.translation()).z() < (view * w.members[b].pose.translation()).z(); });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return (cv_.view * w.members[a].pose.translation()).z() < (cv_.view * w.members[b].pose.translation()).z(); });
   for (int i : order) {
     const auto& m = w.members[i];
     std::vector<cv::Point> poly;
-    for (const auto& v : m.face.outline) poly.push_back(px(m.pose * Eigen::Vector3d(v.x(), v.y(), 0)));
-    const double facing = std::abs((view * m.pose.linear().col(2)).z());
+    for (const auto& v : m.face.outline) poly.push_back(cv_.px(m.pose * Eigen::Vector3d(v.x(), v.y(), 0)));
+    const double facing = std::abs((cv_.view * m.pose.linear().col(2)).z());
     const int shade = static_cast<int>(235 - 60 * (1 - facing));
     cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly}, cv::Scalar(shade, shade, shade), cv::LINE_AA);
     cv::polylines(img, poly, true, cv::Scalar(90, 90, 90), 1, cv::LINE_AA);
@@ -161,29 +174,127 @@ void draw_structure(const std::string& path, const world::World& w, const missio
       const inspection::DefectMap& map = *rep.members[di].map;
       const auto cells = map.cells();
       const auto& g = map.grid();
+      const int rad = std::max(1, static_cast<int>(0.5 * g.cell * cv_.scale));
       for (int r = 0; r < g.rows; ++r)
         for (int c = 0; c < g.cols; ++c) {
           const std::int8_t v = cells[static_cast<std::size_t>(r) * g.cols + c];
           if (v < 0) continue;
           const Eigen::Vector2d xy = g.centre(c, r);
-          const cv::Point q = px(g.T_world_surface * Eigen::Vector3d(xy.x(), xy.y(), 0));
-          const int rad = std::max(1, static_cast<int>(0.5 * g.cell * scale));
+          const cv::Point q = cv_.px(g.T_world_surface * Eigen::Vector3d(xy.x(), xy.y(), 0));
           cv::rectangle(img, q - cv::Point(rad, rad), q + cv::Point(rad, rad), v ? cv::Scalar(40, 60, 190) : cv::Scalar(200, 215, 200), cv::FILLED);
         }
     }
-    cv::putText(img, m.name, px(m.pose * Eigen::Vector3d(bounds(m.face).center().x(), bounds(m.face).center().y(), 0)),
+    cv::putText(img, m.name, cv_.px(m.pose * Eigen::Vector3d(bounds(m.face).center().x(), bounds(m.face).center().y(), 0)),
                 cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
   }
-  for (std::size_t i = 1; i < samples.size(); ++i)
-    cv::line(img, px(samples[i - 1].foot_a), px(samples[i].foot_a), mode_colour(samples[i].mode), 3, cv::LINE_AA);
+  return img;
+}
+
+// Foot A's path by mode up to sample `upto` (exclusive), and the jumps' start and landing points.
+void draw_path(cv::Mat& img, const Canvas& c, const std::vector<MissionSample>& samples, std::size_t upto) {
+  for (std::size_t i = 1; i < std::min(upto, samples.size()); ++i)
+    cv::line(img, c.px(samples[i - 1].foot_a), c.px(samples[i].foot_a), mode_colour(samples[i].mode), 3, cv::LINE_AA);
+}
+void draw_jumps(cv::Mat& img, const Canvas& c, const mission::MissionReport& rep) {
   for (const auto& j : rep.jumps) {
-    cv::drawMarker(img, px(j.T_world_a_before.translation()), j.succeeded ? cv::Scalar(0, 140, 255) : cv::Scalar(0, 0, 220), cv::MARKER_TILTED_CROSS, 18, 2);
-    if (j.succeeded) cv::drawMarker(img, px(j.T_world_b_landed.translation()), cv::Scalar(0, 140, 255), cv::MARKER_DIAMOND, 14, 2);
+    cv::drawMarker(img, c.px(j.T_world_a_before.translation()), j.succeeded ? cv::Scalar(0, 140, 255) : cv::Scalar(0, 0, 220), cv::MARKER_TILTED_CROSS, 18, 2);
+    if (j.succeeded) cv::drawMarker(img, c.px(j.T_world_b_landed.translation()), cv::Scalar(0, 140, 255), cv::MARKER_DIAMOND, 14, 2);
   }
-  cv::putText(img, title, cv::Point(12, 24), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  cv::putText(img, "foot A: mobile (green), inch-worm (orange), hold (red); jumps: x start, diamond landing; map: red rust, green-grey sound",
-              cv::Point(12, H - 14), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
-  cv::imwrite(path, img);
+}
+
+// The robot as it truly stood at sample s: the arm through its joints' origins, each foot's body
+// (robot.yaml's foot_body) as its sole's outline.
+void draw_robot(cv::Mat& img, const Canvas& c, const kinematics::RobotModel& robot, const core::RobotFacts& facts, const MissionSample& s,
+                int thickness = 3) {
+  const std::vector<Eigen::Isometry3d> links = robot.link_poses(s.q);
+  std::vector<cv::Point> arm;
+  for (const auto& T : links) arm.push_back(c.px(s.T_world_a * T.translation()));
+  const double hl = 0.5 * facts.foot_body.x(), hw = 0.5 * facts.foot_body.y();
+  for (const Eigen::Isometry3d& T_foot : {s.T_world_a, Eigen::Isometry3d(s.T_world_a * links.back())}) {
+    std::vector<cv::Point> sole;
+    for (const auto& [a, b] : {std::pair{1, 1}, {1, -1}, {-1, -1}, {-1, 1}}) sole.push_back(c.px(T_foot * Eigen::Vector3d(a * hl, b * hw, 0)));
+    cv::polylines(img, sole, true, cv::Scalar(40, 40, 40), thickness, cv::LINE_AA);
+  }
+  cv::polylines(img, arm, false, cv::Scalar(30, 30, 30), thickness + 1, cv::LINE_AA);
+  for (const auto& p : arm) cv::circle(img, p, thickness + 1, cv::Scalar(0, 120, 230), cv::FILLED, cv::LINE_AA);
+}
+
+std::size_t sample_at(const std::vector<MissionSample>& samples, double t) {
+  const auto it = std::lower_bound(samples.begin(), samples.end(), t, [](const MissionSample& s, double v) { return s.t < v; });
+  return std::min(static_cast<std::size_t>(it - samples.begin()), samples.size() - 1);
+}
+
+// The pictures of a finished run, in dir: top.png, oblique.png, storyboard_jumpN.png, mission.mp4.
+void write_pictures(const std::filesystem::path& dir, const world::World& w, const kinematics::RobotModel& robot, const core::RobotFacts& facts,
+                    const mission::MissionReport& rep, const mission::Drawing& drawing, const std::vector<MissionSample>& samples,
+                    const std::string& title) {
+  if (samples.empty()) return;
+  const Eigen::Matrix3d oblique = (Eigen::AngleAxisd(-0.95, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+  const char* legend = "foot A: mobile (green), inch-worm (orange), hold (red); jumps: x start, diamond landing; map: red rust, green-grey sound";
+  for (const auto& [name, view] : {std::pair<std::string, Eigen::Matrix3d>{"top", Eigen::Matrix3d::Identity()}, {"oblique", oblique}}) {
+    const Canvas c(view, extent(w, view), 1000, 760, 50);
+    cv::Mat img = draw_members(c, w, rep, drawing);
+    draw_path(img, c, samples, samples.size());
+    draw_jumps(img, c, rep);
+    draw_robot(img, c, robot, facts, samples.back(), 2);
+    cv::putText(img, (name == "top" ? "from above | " : "oblique | ") + title, cv::Point(12, 24), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    cv::putText(img, legend, cv::Point(12, c.H - 14), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+    cv::imwrite((dir / (name + ".png")).string(), img);
+  }
+  // Each jump in six moments (the paper's Fig. 14): start, on the way, foot B at its landing, both
+  // touched, the follower under way, back in the mobile configuration.
+  for (std::size_t k = 0; k < rep.jumps.size(); ++k) {
+    const mission::JumpRecord& j = rep.jumps[k];
+    auto first = [&](const std::string& text, double fallback) {
+      for (const auto& e : rep.events)
+        if (e.t >= j.t_start - 1e-9 && e.t <= j.t_end + 1e-9 && e.what.find(text) != std::string::npos) return e.t;
+      return fallback;
+    };
+    const double span = j.t_end - j.t_start;
+    const double t_b = first("guarded touch-down of foot_b", j.t_start + 0.4 * span), t_touch = first("foot B touched", j.t_start + 0.5 * span);
+    const double t_a = first("guarded touch-down of foot_a", j.t_start + 0.9 * span);
+    const std::vector<std::pair<double, std::string>> moments = {{j.t_start, "start: mobile configuration"},
+                                                                 {j.t_start + 0.5 * (t_b - j.t_start), "on the way (RRT-Connect)"},
+                                                                 {t_b, "foot B at its landing"},
+                                                                 {t_touch + 0.3, "foot B touched, A to release"},
+                                                                 {0.5 * (t_touch + t_a), "the follower"},
+                                                                 {j.t_end, j.succeeded ? "mobile on the new member" : "ended: " + j.status}};
+    Eigen::AlignedBox2d box;
+    for (std::size_t i = sample_at(samples, j.t_start); i <= sample_at(samples, j.t_end); ++i)
+      for (const auto& T : robot.link_poses(samples[i].q)) box.extend((oblique * (samples[i].T_world_a * T.translation())).head<2>());
+    box.extend(box.min() - Eigen::Vector2d(0.25, 0.25));
+    box.extend(box.max() + Eigen::Vector2d(0.25, 0.25));
+    const Canvas c(oblique, box, 480, 380, 20);
+    const cv::Mat background = draw_members(c, w, rep, drawing);
+    cv::Mat board(2 * c.H, 3 * c.W, CV_8UC3, cv::Scalar(255, 255, 255));
+    for (std::size_t m = 0; m < moments.size(); ++m) {
+      cv::Mat panel = background.clone();
+      const std::size_t i = sample_at(samples, moments[m].first);
+      draw_robot(panel, c, robot, facts, samples[i]);
+      cv::putText(panel, fmt::format("({}) t = {:.1f} s: {}", static_cast<char>('a' + m), samples[i].t, moments[m].second), cv::Point(8, 20),
+                  cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+      cv::rectangle(panel, cv::Point(0, 0), cv::Point(c.W - 1, c.H - 1), cv::Scalar(180, 180, 180), 1);
+      panel.copyTo(board(cv::Rect(static_cast<int>(m % 3) * c.W, static_cast<int>(m / 3) * c.H, c.W, c.H)));
+    }
+    cv::imwrite((dir / fmt::format("storyboard_jump{}.png", k + 1)).string(), board);
+  }
+  // The whole mission, oblique, one frame per 0.25 s of robot time at 20 frames a second (5x).
+  const Canvas c(oblique, extent(w, oblique), 960, 720, 50);
+  const cv::Mat background = draw_members(c, w, rep, drawing);
+  cv::VideoWriter video((dir / "mission.mp4").string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 20.0, cv::Size(c.W, c.H));
+  if (!video.isOpened()) {
+    std::fprintf(stderr, "mission: no MP4 writer in this OpenCV build: mission.mp4 not written\n");
+    return;
+  }
+  for (double t = 0; t <= samples.back().t + 1e-9; t += 0.25) {
+    const std::size_t i = sample_at(samples, t);
+    cv::Mat frame = background.clone();
+    draw_path(frame, c, samples, i + 1);
+    draw_robot(frame, c, robot, facts, samples[i]);
+    cv::putText(frame, fmt::format("t = {:5.1f} s  {}  | {}", samples[i].t, mission::to_string(static_cast<mission::Mode>(samples[i].mode)), title),
+                cv::Point(12, 24), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    video.write(frame);
+  }
 }
 
 }  // namespace
@@ -260,6 +371,8 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
     s.foot_a = sim.foot(hal::Foot::a).T_world_foot.translation();
     s.foot_b = sim.foot(hal::Foot::b).T_world_foot.translation();
     s.estimate = ex.estimate().translation();
+    s.T_world_a = sim.foot(hal::Foot::a).T_world_foot;
+    s.q = sim.joint_angles_true();
     const auto ga = sim.array_gaps(hal::Foot::a), gb = sim.array_gaps(hal::Foot::b);
     s.gap_a_mm = 500 * (ga.first + ga.second);
     s.gap_b_mm = 500 * (gb.first + gb.second);
@@ -334,9 +447,7 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
     std::filesystem::create_directories(o.out_dir);
     std::ofstream(std::filesystem::path(o.out_dir) / "report.json") << run.report.dump(2) << "\n";
     const std::string title = fmt::format("mission: {} | jumps {}/{} | robot time {:.0f} s", status, succeeded, rep.jumps.size(), sim_time);
-    draw_structure((std::filesystem::path(o.out_dir) / "top.png").string(), w, rep, drawing, run.samples, Eigen::Matrix3d::Identity(), "from above | " + title);
-    const Eigen::Matrix3d oblique = (Eigen::AngleAxisd(-0.95, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ())).toRotationMatrix();
-    draw_structure((std::filesystem::path(o.out_dir) / "oblique.png").string(), w, rep, drawing, run.samples, oblique, "oblique | " + title);
+    write_pictures(o.out_dir, w, robot, facts, rep, drawing, run.samples, title);
   }
   return run;
 }

@@ -42,6 +42,8 @@ struct MissionSample {
   double t = 0;
   int mode = 0;  // mission::Mode
   Eigen::Vector3d foot_a = Eigen::Vector3d::Zero(), foot_b = Eigen::Vector3d::Zero(), estimate = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d T_world_a = Eigen::Isometry3d::Identity();  // true, with the arm's true angles: the robot as drawn
+  kinematics::JointVector q = kinematics::JointVector::Zero();
   double gap_a_mm = 0, gap_b_mm = 0, localization_error_mm = -1;  // -1: not scored (a jump under way)
 };
 
@@ -55,7 +57,10 @@ struct MissionRun {
 mission::Drawing drawing_of(const world::World& world, const core::RobotFacts& facts, double as_built_m, double as_built_deg,
                             std::uint64_t seed);
 
-/// Runs one mission and evaluates it; writes report.json and the pictures to out_dir when set.
+/// Runs one mission and evaluates it; writes report.json and the pictures to out_dir when set:
+/// top.png and oblique.png (the structure, the path by mode, jump points, the defect maps), one
+/// storyboard_jumpN.png per jump (six moments, like the paper's Fig. 14) and mission.mp4 (the
+/// whole mission from the oblique view, 20 robot-seconds per video second... see docs/mission.md).
 MissionRun run_mission(const world::World& world, const kinematics::RobotModel& robot, const core::RobotFacts& facts,
                        const inspection::Segmenter* segmenter, const MissionRunOptions& options);
 

@@ -50,7 +50,7 @@ void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   cmd->add_option("--fault", a->faults, "inject kind[:foot|:joint][:value][@time] (as ara sim)");
   cmd->add_option("--as-built", a->o.as_built_m, "m: the drawing's members are off the built ones by up to this")->capture_default_str();
   cmd->add_option("--max-time", a->o.max_sim_time_s, "s of robot time before the mission is aborted")->capture_default_str()->check(CLI::Range(1.0, 1e5));
-  cmd->add_option("--out", a->out_dir, "directory for report.json, top.png, oblique.png and timeline.png")->required();
+  cmd->add_option("--out", a->out_dir, "directory for report.json, top.png, oblique.png, timeline.png, storyboard_jumpN.png and mission.mp4")->required();
   add_data_option(*cmd, "--urdf", a->urdf, "robot model");
   add_data_option(*cmd, "--robot", a->robot, "robot facts");
   add_data_option(*cmd, "--model", a->model, "segmentation model");

@@ -112,12 +112,13 @@ expect_jq sim-park '.outcome == "held" and .fell == false and (.max_displacement
 expect_jq sim-release '.outcome == "fell" and .fell and .fall.time_s > 1.2 and .fall.time_s < 1.7 and (.fall.cause | length > 0)' "$tmp/release.json"
 "$ara" --json sim --world "$src/worlds/two_slabs.yaml" --scenario drive >"$tmp/drive.json" 2>/dev/null
 expect_jq sim-drive '.outcome == "completed" and (.drive.commanded_m - 0.58 | fabs) < 0.01 and .drive.odometry_error_mm < 5' "$tmp/drive.json"
-# ara mission: the executive on the MuJoCo robot; whatever its end, the robot never falls, the report
-# names both members and the pictures are written.
+# ara mission: the executive on the MuJoCo robot completes the two slabs (floor, jump, wall) without
+# falling; the report names both members and the pictures and the video are written.
 "$ara" --json mission --world "$src/worlds/two_slabs.yaml" --out "$tmp/mission" --threads 1 >"$tmp/mission.json" 2>/dev/null
-expect_jq mission '(.status == "completed" or .status == "aborted" or .status == "stuck") and .fell == false and (.members | length == 2)
-  and .jumps.attempted >= 1 and .sim_time_s > 5 and (.events | length > 5) and .localization_error_mm.median < 20' "$tmp/mission.json"
+expect_jq mission '.status == "completed" and .fell == false and (.members | length == 2)
+  and .jumps.succeeded == 1 and .sim_time_s > 5 and (.events | length > 5) and .localization_error_mm.median < 20' "$tmp/mission.json"
 [ -s "$tmp/mission/report.json" ] && [ -s "$tmp/mission/top.png" ] && [ -s "$tmp/mission/oblique.png" ] && [ -s "$tmp/mission/timeline.png" ] \
+  && [ -s "$tmp/mission/storyboard_jump1.png" ] && [ "$(head -c 8 "$tmp/mission/mission.mp4" | tail -c 4)" = "ftyp" ] \
   && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL mission wrote no report or pictures"; }
 expect mission-goal-bad 2 "the goal 'nowhere' is not a member of the world (floor_slab, wall_slab)" -- "$ara" mission --world "$src/worlds/two_slabs.yaml" --out "$tmp/mission_bad" --goal nowhere --threads 1
 expect sim-fault-bad 2 "is not a foot" -- "$ara" sim --world "$src/worlds/two_slabs.yaml" --fault magnet_weak:c
