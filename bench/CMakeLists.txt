@@ -11,7 +11,7 @@ target_include_directories(ara_bench_inspection PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(ara_bench_inspection PUBLIC ara_bench ara::inspection PRIVATE ara_warnings fmt::fmt)
 
 # The mission on the MuJoCo robot and its evaluation against the truth (ara mission).
-add_library(ara_bench_mission mission_run.cpp)
+add_library(ara_bench_mission mission_run.cpp generated.cpp)
 target_include_directories(ara_bench_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ara_bench_mission PUBLIC ara_bench ara::mission ara::sim ara::world PRIVATE ara::inspection ara_warnings fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 target_include_directories(ara_bench_mission SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,6 +1,8 @@
 // ara mission: the autonomous mission (ara::mission's executive) on the MuJoCo robot in a world,
 // evaluated against the truth: report.json, pictures and plots in --out.
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include <fmt/format.h>
 
@@ -10,6 +12,7 @@
 #include "ara/mission/executive.hpp"
 #include "ara/world/world.hpp"
 #include "cli.hpp"
+#include "generated.hpp"
 #include "mission_run.hpp"
 #include "plot.hpp"
 
@@ -40,10 +43,17 @@ void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run) {
     bench::MissionRunOptions o;
     DataFile urdf{kRobotModel}, robot{kRobotFacts}, model{kSegModel};
     int threads = 0;
+    std::uint64_t generated = 0;
+    int batch = 0;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("mission", "the autonomous mission on the simulated robot: perceive, drive and inspect, jump, on to the next member");
-  cmd->add_option("--world", a->world, "world file (worlds/*.yaml)")->required();
+  CLI::Option* world_opt = cmd->add_option("--world", a->world, "world file (worlds/*.yaml)");
+  CLI::Option* gen_opt = cmd->add_option("--generated", a->generated, "a generated structure of this seed instead of a world file (docs/mission.md)");
+  CLI::Option* batch_opt = cmd->add_option("--batch", a->batch, "N generated structures (seeds --seed .. --seed + N - 1), one mission each, and their statistics")
+                               ->check(CLI::Range(1, 100000));
+  world_opt->excludes(gen_opt)->excludes(batch_opt);
+  gen_opt->excludes(batch_opt);
   cmd->add_option("--start", a->start, "foot A's start: X Y YAW (world m, rad) on a level member (default: the world file's first level member, at its end)")->expected(3);
   cmd->add_option("--goal", a->goal, "a member to reach (default: visit every member the route reaches)");
   cmd->add_option("--seed", a->o.seed, "sensor noise, as-built error and planner seed")->capture_default_str();
@@ -55,7 +65,8 @@ void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   add_data_option(*cmd, "--robot", a->robot, "robot facts");
   add_data_option(*cmd, "--model", a->model, "segmentation model");
   add_threads_option(*cmd, a->threads);
-  cmd->callback([a, &out, &run] {
+  cmd->callback([a, &out, &run, world_opt, gen_opt, batch_opt] {
+    if (!world_opt->count() && !gen_opt->count() && !batch_opt->count()) throw CLI::ValidationError("ara mission: give --world, --generated or --batch");
     run = [a, &out] {
       inspection::set_inference_threads(a->threads);
       if (!a->start.empty()) a->o.start = Eigen::Vector3d(a->start[0], a->start[1], a->start[2]);
@@ -63,13 +74,34 @@ void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       for (const auto& f : a->faults) a->o.faults.push_back(sim::parse_fault(f));
       a->o.out_dir = a->out_dir;
       a->o.progress = true;
-      const world::World w = world::load_world(a->world);
       const kinematics::RobotModel robot = kinematics::load_robot_model(a->urdf.path());
       const core::RobotFacts facts = core::load_robot_facts(a->robot.path());
       const inspection::Segmenter model = inspection::Segmenter::load(a->model.path());
+      if (a->batch > 0) {
+        // One mission per generated structure, seeds seed .. seed + N - 1, each in out/gen_<seed>.
+        const std::uint64_t first = a->o.seed;
+        a->o.progress = false;
+        std::vector<nlohmann::json> runs;
+        for (int i = 0; i < a->batch; ++i) {
+          bench::MissionRunOptions o = a->o;
+          o.seed = first + static_cast<std::uint64_t>(i);
+          o.out_dir = (std::filesystem::path(a->out_dir) / fmt::format("gen_{}", o.seed)).string();
+          bench::MissionRun r = bench::run_mission(bench::generated_world(o.seed), robot, facts, &model, o);
+          r.report["world"] = fmt::format("generated {}", o.seed);
+          std::fprintf(stderr, "[batch] %d/%d seed %llu: %s %s\n", i + 1, a->batch, static_cast<unsigned long long>(o.seed),
+                       r.report["status"].get<std::string>().c_str(), r.report["reason"].get<std::string>().substr(0, 100).c_str());
+          runs.push_back(std::move(r.report));
+        }
+        const nlohmann::json summary = bench::batch_summary(runs);
+        std::filesystem::create_directories(a->out_dir);
+        std::ofstream(std::filesystem::path(a->out_dir) / "batch.json") << summary.dump(2) << "\n";
+        out.emit(summary, bench::batch_text(summary));
+        return;
+      }
+      const world::World w = a->world.empty() ? bench::generated_world(a->generated) : world::load_world(a->world);
       bench::MissionRun r = bench::run_mission(w, robot, facts, &model, a->o);
       write_mission_plots((std::filesystem::path(a->out_dir) / "timeline.png").string(), r);
-      r.report["world"] = a->world;
+      r.report["world"] = a->world.empty() ? fmt::format("generated {}", a->generated) : a->world;
       std::string human = fmt::format("mission {} ({}): jumps {}/{}, robot time {:.1f} s in {:.1f} s wall ({:.1f}x real time), localisation median {:.1f} mm\n",
                                       r.report["status"].get<std::string>(), r.report["reason"].get<std::string>(),
                                       r.report["jumps"]["succeeded"].get<int>(), r.report["jumps"]["attempted"].get<std::size_t>(),

@@ -120,6 +120,10 @@ expect_jq mission '.status == "completed" and .fell == false and (.members | len
 [ -s "$tmp/mission/report.json" ] && [ -s "$tmp/mission/top.png" ] && [ -s "$tmp/mission/oblique.png" ] && [ -s "$tmp/mission/timeline.png" ] \
   && [ -s "$tmp/mission/storyboard_jump1.png" ] && [ "$(head -c 8 "$tmp/mission/mission.mp4" | tail -c 4)" = "ftyp" ] \
   && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL mission wrote no report or pictures"; }
+expect mission-no-world 2 "give --world, --generated or --batch" -- "$ara" mission --out "$tmp/mission_none"
+"$ara" --json mission --generated 2 --out "$tmp/mission_gen" --threads 1 >"$tmp/mission_gen.json" 2>/dev/null
+expect_jq mission-generated '.world == "generated 2" and .fell == false and (.members | length == 2) and .jumps.attempted >= 1' "$tmp/mission_gen.json"
+expect mission-generated-and-world 2 "excludes" -- "$ara" mission --generated 2 --world "$src/worlds/two_slabs.yaml" --out "$tmp/mission_none"
 expect mission-goal-bad 2 "the goal 'nowhere' is not a member of the world (floor_slab, wall_slab)" -- "$ara" mission --world "$src/worlds/two_slabs.yaml" --out "$tmp/mission_bad" --goal nowhere --threads 1
 expect sim-fault-bad 2 "is not a foot" -- "$ara" sim --world "$src/worlds/two_slabs.yaml" --fault magnet_weak:c
 expect sim-scenario-bad 2 "unknown scenario 'fly'" -- "$ara" sim --world "$src/worlds/two_slabs.yaml" --scenario fly

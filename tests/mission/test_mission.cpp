@@ -14,6 +14,7 @@
 #include "ara/mission/drawing.hpp"
 #include "ara/mission/executive.hpp"
 #include "ara/world/world.hpp"
+#include "generated.hpp"
 #include "mission_run.hpp"
 
 using namespace ara;
@@ -98,6 +99,65 @@ TEST(Reach, AStepDownAheadEndsWithinAboutAThirdOfAMetre) {
   EXPECT_GE(mirrored, 2);
   for (double y = -0.3; y <= 0.3 + 1e-9; y += 0.05)
     for (int k = 0; k < 16; ++k) EXPECT_FALSE(reachable(0.38, y, k * std::numbers::pi / 8)) << y << " " << k;
+}
+
+// The generator: the same structure for the same seed, others for others, within its documented
+// ranges, always a floor and a wall that face each other across a concave corner the drawing links.
+TEST(Generated, SeededStructuresWithinTheirRanges) {
+  const world::World a = bench::generated_world(5), b = bench::generated_world(5), c = bench::generated_world(6);
+  ASSERT_EQ(a.members.size(), 2u);
+  EXPECT_TRUE(a.members[0].pose.isApprox(b.members[0].pose));
+  EXPECT_TRUE(a.members[1].pose.isApprox(b.members[1].pose));
+  EXPECT_FALSE(a.members[0].pose.isApprox(c.members[0].pose));
+  int with_holes = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const world::World w = bench::generated_world(seed);
+    const world::Member &floor = w.members[0], &wall = w.members[1];
+    Eigen::AlignedBox2d fb, wb;
+    for (const auto& v : floor.face.outline) fb.extend(v);
+    for (const auto& v : wall.face.outline) wb.extend(v);
+    EXPECT_GE(fb.sizes().x(), 1.0 - 1e-9);
+    EXPECT_LE(fb.sizes().x(), 1.6 + 1e-9);
+    EXPECT_GE(fb.sizes().y(), 0.5 - 1e-9);
+    EXPECT_LE(fb.sizes().y(), 0.9 + 1e-9);
+    EXPECT_NEAR(floor.pose.linear().col(2).z(), 1.0, 1e-12);
+    const Eigen::Vector3d n = wall.pose.linear().col(2);
+    EXPECT_LT(std::abs(n.z()), std::sin(10.01 * std::numbers::pi / 180)) << seed;  // within 10 deg of vertical
+    EXPECT_GT(n.dot(floor.pose.translation() - wall.pose.translation()), 0.0) << seed;  // facing the floor
+    with_holes += !floor.face.holes.empty();
+    ASSERT_EQ(w.markers.size(), 1u);
+    const mission::Drawing d = bench::drawing_of(w, facts(), 0.0, 0.0, seed);
+    EXPECT_EQ(d.links[0], std::vector<int>{1}) << seed;
+    EXPECT_TRUE(d.members[0].standable && d.members[1].standable) << seed;
+  }
+  EXPECT_GT(with_holes, 5);
+  EXPECT_LT(with_holes, 35);
+}
+
+TEST(Generated, BatchSummaryCountsAndMedians) {
+  auto report = [](const std::string& status, const std::string& reason, bool fell, double cov, double iou, double rt) {
+    return nlohmann::json{{"world", "w"}, {"status", status}, {"reason", reason}, {"fell", fell},
+                          {"jumps", {{"attempted", std::size_t{1}}, {"succeeded", status == "completed" ? 1 : 0}}},
+                          {"realtime_factor", rt},
+                          {"members", {{{"visited", true}, {"coverage", cov}, {"defect_iou", iou}}, {{"visited", false}, {"coverage", 0.0}, {"defect_iou", nullptr}}}}};
+  };
+  const nlohmann::json s = bench::batch_summary({report("completed", "", false, 0.5, 0.6, 20), report("completed", "", false, 0.7, 0.8, 30),
+                                                 report("stuck", "the jump could not be planned: unreachable (J1 0.77 rad); 1: ...", false, 0.3, 0.4, 10),
+                                                 report("aborted", "the body stopped (fell)", true, 0.2, 0.2, 5)});
+  EXPECT_EQ(s["runs"], 4);
+  EXPECT_EQ(s["completed"], 2);
+  EXPECT_EQ(s["stuck"], 1);
+  EXPECT_EQ(s["aborted"], 1);
+  EXPECT_EQ(s["fell"], 1);
+  EXPECT_DOUBLE_EQ(s["completed_fraction"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(s["median_coverage"].get<double>(), 0.4);
+  EXPECT_DOUBLE_EQ(s["median_defect_iou"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(s["median_realtime_factor"].get<double>(), 15.0);
+  EXPECT_EQ(s["jumps"]["attempted"], 4);
+  EXPECT_EQ(s["jumps"]["succeeded"], 2);
+  EXPECT_EQ(s["failure_reasons"]["the jump could not be planned: unreachable"], 1);
+  EXPECT_EQ(s["failure_reasons"]["the body stopped"], 1);
+  EXPECT_NE(bench::batch_text(s).find("2 completed, 1 fell"), std::string::npos) << bench::batch_text(s);
 }
 
 TEST(Drawing, MemberAtAndEnvironment) {
