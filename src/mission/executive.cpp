@@ -592,7 +592,7 @@ struct Executive::Impl {
   // Landings kept in the world since they were seen moved onto the target's plane as the last frame
   // measures it: its normal and distance, relative to the robot now, carry no odometry drift since
   // (a heading error of one degree would tilt the landing foot by as much).
-  void onto_fresh_plane(int target, std::vector<planning::LandingCandidate>& candidates) {
+  bool onto_fresh_plane(int target, std::vector<planning::LandingCandidate>& candidates) {
     const Eigen::Isometry3d T_world_base = estimate();
     for (const auto& sr : last.surfaces) {
       const Eigen::Vector3d c = T_world_base * sr.centroid, n = T_world_base.linear() * sr.normal;
@@ -606,9 +606,9 @@ struct Executive::Impl {
       }
       event(fmt::format("landings on '{}' moved onto its plane as seen now: up to {:.2f} deg and {:.1f} mm", ex.drawing_.members[target].name,
                         turned * 180 / std::numbers::pi, 1e3 * shifted));
-      return;
+      return true;
     }
-    event(fmt::format("'{}' is not in the last frame: the landings stay as seen before", ex.drawing_.members[target].name));
+    return false;
   }
 
   // ---- mobile: one straight lane along the heading, to the drawn face's end or the perceived edge ----
@@ -858,7 +858,12 @@ struct Executive::Impl {
       if (!survey(current)) break;
       enter(Mode::perceive, fmt::format("within reach of '{}': a fresh frame of its plane", ex.drawing_.members[target].name));
       look();
-      onto_fresh_plane(target, found);
+      // Landings that old (a survey turn's heading drift since) would put the foot where the steel
+      // is not: no jump on them.
+      if (!onto_fresh_plane(target, found)) {
+        report().reason = fmt::format("'{}' is not in view within reach: no jump on landings seen before", ex.drawing_.members[target].name);
+        return end(MissionStatus::stuck);
+      }
       if (!jump(current, target, found)) {
         if (faulted || !alive) break;
         report().reason = report().jumps.back().reason;

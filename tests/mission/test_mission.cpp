@@ -273,6 +273,20 @@ TEST(Mission, LostMarkersFallBackOnOdometry) {
   EXPECT_LT(r.report["localization_error_mm"]["median"].get<double>(), 15.0);
 }
 
+// Generated seeds 58 and 94 once fell: the survey turn's heading drift made the landings seen
+// before it wrong, and foot B's body struck the wall. The executive now jumps only on landings
+// re-measured within reach; these two end without a fall (stuck: the wall is not in that frame).
+TEST(Mission, NoJumpOnLandingsSeenBeforeTheSurvey) {
+  for (std::uint64_t seed : {58u, 94u}) {
+    bench::MissionRunOptions o;
+    o.seed = seed;
+    const bench::MissionRun r = bench::run_mission(bench::generated_world(seed), robot(), facts(), nullptr, o);
+    EXPECT_FALSE(r.report["fell"].get<bool>()) << seed << ": " << r.report["reason"];
+    if (r.report["status"] != "completed")
+      EXPECT_NE(r.report["reason"].get<std::string>().find("not in view within reach"), std::string::npos) << seed << ": " << r.report["reason"];
+  }
+}
+
 TEST(Mission, BadParametersThrow) {
   mission::MissionParams p;
   p.control_rate_hz = 0;
