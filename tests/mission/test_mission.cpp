@@ -282,8 +282,9 @@ TEST(Mission, NoJumpOnLandingsSeenBeforeTheSurvey) {
     o.seed = seed;
     const bench::MissionRun r = bench::run_mission(bench::generated_world(seed), robot(), facts(), nullptr, o);
     EXPECT_FALSE(r.report["fell"].get<bool>()) << seed << ": " << r.report["reason"];
-    if (r.report["status"] != "completed")
+    if (r.report["status"] != "completed") {
       EXPECT_NE(r.report["reason"].get<std::string>().find("not in view within reach"), std::string::npos) << seed << ": " << r.report["reason"];
+    }
   }
 }
 
