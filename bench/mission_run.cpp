@@ -40,7 +40,7 @@ Eigen::AlignedBox2d bounds(const core::Region& r) {
 // Where foot A starts: on the world file's first level member, along its long axis, foot B's rear 2 cm in
 // from the edge behind; or at the given x, y, yaw on the level member under it.
 Eigen::Isometry3d start_pose(const world::World& w, const core::RobotFacts& facts, const MissionRunOptions& o) {
-  const planning::JumpExecutionParams jp;
+  const planning::JumpExecutionParams& jp = o.mission.jump;
   if (o.start) {
     for (const auto& m : w.members) {
       if (m.pose.linear().col(2).z() < 0.95) continue;
@@ -299,7 +299,8 @@ void write_pictures(const std::filesystem::path& dir, const world::World& w, con
 
 }  // namespace
 
-mission::Drawing drawing_of(const world::World& w, const core::RobotFacts& facts, double as_built_m, double as_built_deg, std::uint64_t seed) {
+mission::Drawing drawing_of(const world::World& w, const core::RobotFacts& facts, double as_built_m, double as_built_deg, std::uint64_t seed,
+                            const mission::DrawingParams& params) {
   mission::Drawing d;
   std::mt19937_64 rng(core::mix64(seed ^ 0xd7a3196ULL));
   for (const auto& m : w.members) {
@@ -313,7 +314,7 @@ mission::Drawing drawing_of(const world::World& w, const core::RobotFacts& facts
     d.members.push_back(std::move(dm));
   }
   for (const auto& mk : w.markers) d.markers.markers.push_back({mk.id, mk.dictionary, mk.size, world::marker_pose(w, mk)});
-  mission::DrawingParams p;
+  mission::DrawingParams p = params;
   p.footprint_length = facts.footprint_length;
   p.footprint_width = facts.footprint_width;
   mission::connect(d, p);
@@ -324,15 +325,15 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
                        const inspection::Segmenter* segmenter, const MissionRunOptions& o) {
   const auto wall0 = std::chrono::steady_clock::now();
   const Eigen::Isometry3d start = start_pose(w, facts, o);
-  sim::SimParams sp;
-  sp.camera = world::CameraModel{};
+  sim::SimParams sp = o.sim;
+  if (!sp.camera) sp.camera = world::CameraModel{};
   sim::InitialPose ip;
   ip.T_world_foot_a = start;
-  ip.q = planning::mobile_configuration(robot, planning::JumpExecutionParams{});
+  ip.q = planning::mobile_configuration(robot, o.mission.jump);
   sim::Simulation sim(w, robot, facts, ip, sp, o.seed);
   for (const auto& f : o.faults) sim.inject(f);
 
-  mission::MissionParams mp;
+  mission::MissionParams mp = o.mission;
   mp.perception.set_footprint(facts.footprint_length, facts.footprint_width);
   mp.perception.camera = sp.camera->intrinsics;
   mp.camera = sp.camera->intrinsics;
@@ -341,7 +342,6 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
   mp.jump.footprint_width = facts.footprint_width;
   mp.foot_body_length_m = facts.foot_body.x();
   mp.foot_body_width_m = facts.foot_body.y();
-  mp.max_sim_time_s = o.max_sim_time_s;
   mp.seed = o.seed;
   std::mt19937_64 rng(core::mix64(o.seed ^ 0x57a27ULL));
   const Eigen::Isometry3d believed = perturbed(start, o.start_error_m, o.start_error_deg, rng);
@@ -351,7 +351,7 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
   const Eigen::Vector3d xb = (start.inverse() * believed).linear().col(0);
   prior.linear() = start.linear() * Eigen::AngleAxisd(std::atan2(xb.y(), xb.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
 
-  mission::Drawing drawn = drawing_of(w, facts, o.as_built_m, o.as_built_deg, o.seed);
+  mission::Drawing drawn = drawing_of(w, facts, o.as_built_m, o.as_built_deg, o.seed, o.drawing);
   if (o.goal && drawn.find(*o.goal) < 0) {
     std::string names;
     for (const auto& m : drawn.members) names += (names.empty() ? "" : ", ") + m.name;

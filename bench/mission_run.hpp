@@ -14,7 +14,9 @@
 #include "ara/core/robot_facts.hpp"
 #include "ara/kinematics/robot_model.hpp"
 #include "ara/mission/drawing.hpp"
+#include "ara/mission/executive.hpp"
 #include "ara/sim/fault.hpp"
+#include "ara/sim/simulation.hpp"
 #include "ara/world/world.hpp"
 
 namespace ara::inspection {
@@ -32,10 +34,14 @@ struct MissionRunOptions {
   double as_built_deg = 0.3;     // deg, and turned by up to this
   double start_error_m = 0.005;  // m, the operator's placement error given to the executive
   double start_error_deg = 0.5;  // deg
-  double max_sim_time_s = 900;   // s of robot time
   double sample_rate_hz = 20;    // of the recorded truth
   std::string out_dir;           // report.json and pictures; empty: none written
   bool progress = false;         // a progress line on stderr
+  // The parameters (`ara mission` takes them from its configuration). Those that are robot facts
+  // (wheels, footprint, foot body) are set from the RobotFacts, the seed from `seed`.
+  mission::MissionParams mission;
+  mission::DrawingParams drawing;
+  sim::SimParams sim;
 };
 
 struct MissionSample {
@@ -55,7 +61,7 @@ struct MissionRun {
 /// The drawing of `world`: each member as built, moved by a seeded as-built error (the markers stay
 /// where they were surveyed, on the built structure), connected.
 mission::Drawing drawing_of(const world::World& world, const core::RobotFacts& facts, double as_built_m, double as_built_deg,
-                            std::uint64_t seed);
+                            std::uint64_t seed, const mission::DrawingParams& params = {});
 
 /// Runs one mission and evaluates it; writes report.json and the pictures to out_dir when set:
 /// top.png and oblique.png (the structure, the path by mode, jump points, the defect maps), one

@@ -68,7 +68,9 @@ nlohmann::json decision_json(const perception::Decision& d) {
                           {"boundary_points", d.paper.boundary.size()},
                           {"rectangles_tried", d.paper.area.rectangles.size()},
                           {"target", d.paper.landing ? landing_json(*d.paper.landing) : nlohmann::json(nullptr)}};
-  return {{"mode", perception::to_string(d.mode)},
+  return {{"status", perception::to_string(d.status)},
+          {"reason", d.reason},
+          {"mode", perception::to_string(d.mode)},
           {"plane_available", d.plane_available},
           {"area_available", d.area_available},
           {"height_available", d.height_available},

@@ -50,10 +50,10 @@ nlohmann::json bench_sim(const SimBenchOptions& o) {
         (with_camera ? camera : physics).push_back(r.realtime_factor);
         if (with_camera) frames = r.frames;
         sim_time.push_back(r.sim_time_s);
-        outcome = r.outcome;
+        outcome = sim::to_string(r.status);
       }
     rows.push_back({{"name", w.name},
-                    {"outcome", outcome},
+                    {"status", outcome},
                     {"sim_time_s", median(sim_time)},
                     {"physics_rtf", median(physics)},
                     {"camera_rtf", median(camera)},

@@ -17,14 +17,14 @@ for world in worlds/*.yaml; do
   name=$(basename "$world" .yaml)
   "$ara" world --world "$world"
   for view in $("$ara" world --world "$world" --list-views); do
-    "$ara" render --world "$world" --view "$view" --config config/camera.yaml \
+    "$ara" render --world "$world" --view "$view" \
       --out "$out/${name}_${view}.pcd" --rgb "$out/${name}_${view}.png" --labels "$out/${name}_${view}_labels.png"
   done
   # The switching decision from the robot's own views (the paper's Fig. 11 and 12 as PNG).
   for view in $("$ara" world --world "$world" --list-views | grep '^robot_'); do
     echo "== $name / $view" >&2
-    "$ara" perceive --world "$world" --view "$view" --robot config/robot.yaml --config config/perception.yaml \
-      --camera-config config/camera.yaml --viz "$out/${name}_${view}_decision.png"
+    "$ara" perceive --world "$world" --view "$view" --robot config/robot.yaml \
+      --viz "$out/${name}_${view}_decision.png"
   done
 done
 # An inch-worm jump in the paper's experiment: foot A on the floor slab, foot B onto the wall slab

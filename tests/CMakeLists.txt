@@ -1,4 +1,4 @@
-ara_test(core SOURCES core/test_polygon.cpp core/test_pose.cpp core/test_config.cpp core/test_cloud_io.cpp core/test_region_raster.cpp
+ara_test(core SOURCES core/test_polygon.cpp core/test_pose.cpp core/test_config.cpp core/test_params.cpp core/test_cloud_io.cpp core/test_region_raster.cpp
   core/test_data_dir.cpp)
 ara_test(world SOURCES world/test_world_file.cpp world/test_builders.cpp world/test_corrosion.cpp world/test_camera.cpp
   DEPS opencv_aruco opencv_imgproc opencv_core)

@@ -31,18 +31,16 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   });
 
   auto popts = std::make_shared<bench::PerceptionBenchOptions>();
-  auto config = std::make_shared<std::string>();
   auto probot = std::make_shared<DataFile>(kRobotFacts);
   CLI::App* perception = bench->add_subcommand("perception", "ours vs the PCL pipeline on the same 640x480 frames, one core");
   perception->add_option("--seed", popts->seed, "scene and noise seed")->capture_default_str();
   perception->add_option("--frames", popts->frames, "frames from the scene suite")->capture_default_str()->check(CLI::Range(1, 1000));
   perception->add_option("--repeats", popts->repeats, "timed runs per frame")->capture_default_str()->check(CLI::Range(1, 1000));
-  perception->add_option("--config", *config, "perception parameters (YAML)");
   add_data_option(*perception, "--robot", *probot, "robot facts: the camera mount (YAML)");
-  perception->callback([popts, config, probot, &out, &run] {
-    run = [popts, config, probot, &out] {
+  perception->callback([popts, probot, &out, &run] {
+    run = [popts, probot, &out] {
       popts->robot_yaml = probot->path();
-      if (!config->empty()) popts->params = perception::SwitchingParams::load(*config);
+      popts->params = config().perception;
       const nlohmann::json r = bench::bench_perception(*popts);
       std::string human = fmt::format("perception, {} frames x {} runs, one thread (OpenCV {}, OpenMP {}), {}; medians:\n", r["frames"].get<int>(),
                                       r["runs_per_frame"].get<int>(), r["threads"]["opencv"].get<int>(), r["threads"]["openmp"].get<int>(),
@@ -76,7 +74,7 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
                                       r["cpu"].get<std::string>());
       for (const auto& w : r["workloads"])
         human += fmt::format("  {} ({}, {:.1f} s simulated): physics {:.1f}x, with the camera {:.1f}x ({} frames)\n", w["name"].get<std::string>(),
-                             w["outcome"].get<std::string>(), w["sim_time_s"].get<double>(), w["physics_rtf"].get<double>(),
+                             w["status"].get<std::string>(), w["sim_time_s"].get<double>(), w["physics_rtf"].get<double>(),
                              w["camera_rtf"].get<double>(), w["frames"].get<int>());
       out.emit(r, human);
     };

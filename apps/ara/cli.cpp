@@ -13,7 +13,12 @@
 namespace ara::app {
 
 void Output::emit(const nlohmann::json& result, const std::string& human) const {
-  if (json)
+  if (json && result.is_object() && !result.contains("status")) {
+    // A verb without outcomes of its own (render, world, fk, the benchmarks) reports that it ran.
+    nlohmann::json with = result;
+    with["status"] = "ok";
+    std::cout << with.dump() << std::endl;
+  } else if (json)
     std::cout << result.dump() << std::endl;
   else
     std::cerr << human << std::endl;
@@ -47,6 +52,25 @@ const std::vector<std::string>& inspection_verbs() {
   return verbs;
 }
 
+namespace {
+std::vector<std::string> g_config_files;
+
+// Every verb (a subcommand without subcommands of its own) takes --config.
+void add_config_options(CLI::App& app) {
+  const auto subs = app.get_subcommands([](const CLI::App*) { return true; });
+  if (subs.empty() && app.get_parent() != nullptr) {
+    add_config_option(app, g_config_files);
+    return;
+  }
+  for (CLI::App* sub : subs) add_config_options(*sub);
+}
+}  // namespace
+
+const Config& config() {
+  static const Config c = load_config(g_config_files);
+  return c;
+}
+
 int run_program(int argc, char** argv, const std::function<void(CLI::App&, Output&, std::function<void()>&)>& add_verbs) {
   CLI::App app{"ara: autonomy framework of the ARA steel-bridge inspection robot"};
   app.set_version_flag("--version", std::string("ara ") + core::kVersion);
@@ -58,6 +82,7 @@ int run_program(int argc, char** argv, const std::function<void(CLI::App&, Outpu
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error, off")->capture_default_str();
   std::function<void()> run;
   add_verbs(app, out, run);
+  add_config_options(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,12 +11,14 @@
 #include <nlohmann/json.hpp>
 
 #include "ara/world/world.hpp"
+#include "config.hpp"
 
 namespace ara::app {
 
 struct Output {
   bool json = false;
-  /// Prints `result` as one JSON line on stdout when --json, otherwise `human` on stderr.
+  /// Prints `result` as one JSON line on stdout when --json (with "status": "ok" unless it has a
+  /// status of its own), otherwise `human` on stderr.
   void emit(const nlohmann::json& result, const std::string& human) const;
 };
 
@@ -33,10 +35,15 @@ void add_world_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_sim_verb(CLI::App& app, Output& out, std::function<void()>& run);
 void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run);
 void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run);  // in ara-inspection: it runs the CNN
+void add_config_verb(CLI::App& app, Output& out, std::function<void()>& run);
 /// --threads for the verbs that run the CNN (0: one per hardware thread).
 void add_threads_option(CLI::App& cmd, int& threads);  // after `bench` (adds `bench segment`)
 /// The verbs that ara-inspection runs (besides `bench segment`).
 const std::vector<std::string>& inspection_verbs();
+
+/// The configuration of this run: the shipped config/*.yaml, then the files of `--config` (which
+/// run_program gives every verb), loaded and validated on the first call.
+const Config& config();
 
 /// The programs' main: global flags, the verbs `add_verbs` registers, parsing and exit codes.
 int run_program(int argc, char** argv, const std::function<void(CLI::App&, Output&, std::function<void()>&)>& add_verbs);

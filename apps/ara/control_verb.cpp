@@ -12,7 +12,7 @@
 namespace ara::app {
 
 nlohmann::json tracking_json(const sim::TrackingResult& r) {
-  return {{"path", r.path},       {"controller", r.controller}, {"rms_mm", r.rms_mm},       {"max_mm", r.max_mm},
+  return {{"status", r.completed ? "completed" : "timeout"}, {"path", r.path}, {"controller", r.controller}, {"rms_mm", r.rms_mm},       {"max_mm", r.max_mm},
           {"heading_rms_deg", r.heading_rms_deg}, {"time_s", r.time_s}, {"completed", r.completed},
           {"odometry_error_mm", r.odometry_error_mm}};
 }
@@ -26,7 +26,7 @@ control::MagnetMode magnet_mode(const std::string& name) {
 }  // namespace
 
 nlohmann::json magnet_json(const sim::MagnetRunResult& r) {
-  return {{"settle_s", r.settle_s},         {"min_gap_mm", r.min_gap_mm},   {"retouched", r.retouched},
+  return {{"status", control::to_string(r.final_status)}, {"settle_s", r.settle_s},         {"min_gap_mm", r.min_gap_mm},   {"retouched", r.retouched},
           {"side_mismatch_mm", r.side_mismatch_mm}, {"touch_s", r.touch_s}, {"final_status", control::to_string(r.final_status)},
           {"final_gap_mm", {r.final_gap_left_mm, r.final_gap_right_mm}}, {"fault", control::to_string(r.fault)}, {"seed", r.seed}};
 }
@@ -47,7 +47,8 @@ void add_control_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   track->callback([a, &out, &run] {
     run = [a, &out] {
       const control::Path path = control::make_path(a->path);
-      const sim::TrackingResult r = sim::simulate_tracking(path, a->path, control::tracker_from_string(a->controller), a->seed);
+      const sim::TrackingResult r = sim::simulate_tracking(path, a->path, control::tracker_from_string(a->controller), a->seed,
+                                                             config().control.tracking, config().control.drive);
       if (!a->plot.empty()) {
         Series ref{"reference", {}, {}, 5}, actual{"actual (true pose)", {}, {}, 0}, est{"odometry estimate", {}, {}, 2};
         for (const auto& p : path.points()) ref.x.push_back(p.x()), ref.y.push_back(p.y());
@@ -82,7 +83,8 @@ void add_control_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   magnet->add_option("--plot", m->plot, "gaps (true and measured) and PWM over time (PNG)");
   magnet->callback([m, &out, &run] {
     run = [m, &out] {
-      const sim::MagnetRunResult r = sim::simulate_transition(magnet_mode(m->from), magnet_mode(m->to), m->duration, m->seed);
+      const sim::MagnetRunResult r = sim::simulate_transition(magnet_mode(m->from), magnet_mode(m->to), m->duration, m->seed,
+                                                                  config().sim.magnet_plant, config().control.magnet);
       if (!m->plot.empty()) {
         Series gl{"left gap, true (mm)", {}, {}, 0}, gr{"right gap, true (mm)", {}, {}, 1}, ml{"left gap, measured (mm)", {}, {}, 5},
             pl{"left PWM", {}, {}, 0}, pr{"right PWM", {}, {}, 1};

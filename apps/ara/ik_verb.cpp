@@ -17,8 +17,8 @@ struct IkArgs {
   std::vector<double> seed;
   bool all = false;
   DataFile urdf{kRobotModel};
-  int attempts = kinematics::IkParams{}.max_attempts;
-  double timeout_ms = kinematics::IkParams{}.timeout_ms;
+  int attempts = 0;         // 0: config kinematics.ik.max_attempts
+  double timeout_ms = 0.0;  // 0: config kinematics.ik.timeout_ms
 };
 
 nlohmann::json solution_json(const kinematics::SerialChain& chain, const kinematics::JointVector& q,
@@ -38,10 +38,10 @@ void add_ik_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   cmd->add_option("--seed", a->seed, "seed joint vector j1..j6 (rad); default mid-range")->expected(6)->type_name("Q1 .. Q6");
   cmd->add_flag("--all", a->all, "all distinct solutions, nearest to the seed first");
   add_data_option(*cmd, "--urdf", a->urdf, "robot model");
-  cmd->add_option("--attempts", a->attempts, "IK attempts per solve (x8 with --all): the search's bound")
-      ->capture_default_str()
+  cmd->add_option("--attempts", a->attempts, "IK attempts per solve (x8 with --all): the search's bound (default: kinematics.ik.max_attempts)")
       ->check(CLI::Range(1, 100000000));
-  cmd->add_option("--timeout-ms", a->timeout_ms, "safety net per solve: status timeout past it")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--timeout-ms", a->timeout_ms, "safety net per solve: status timeout past it (default: kinematics.ik.timeout_ms)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([a, &out, &run] {
     run = [a, &out] {
       if (a->standing != "a" && a->standing != "b") throw core::InputError("ik: --standing must be a or b, got '" + a->standing + "'");
@@ -54,9 +54,9 @@ void add_ik_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       const kinematics::SerialChain& chain = a->standing == "a" ? model.a_to_b : model.b_to_a;
       kinematics::JointVector seed = chain.mid_range();
       if (!a->seed.empty()) seed = Eigen::Map<const kinematics::JointVector>(a->seed.data());
-      kinematics::IkParams params;
-      params.max_attempts = a->attempts;
-      params.timeout_ms = a->timeout_ms;
+      kinematics::IkParams params = config().kinematics.ik;
+      if (a->attempts > 0) params.max_attempts = a->attempts;
+      if (a->timeout_ms > 0) params.timeout_ms = a->timeout_ms;
       const kinematics::IkSolver solver(chain, params);
       nlohmann::json solutions = nlohmann::json::array();
       std::string human;
@@ -64,11 +64,11 @@ void add_ik_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       if (r.status == kinematics::IkStatus::ok) {
         std::vector<kinematics::JointVector> qs = {r.q};
         if (a->all) {
-          const kinematics::IkSolutions all = solver.solve_all(target, seed, 8 * a->attempts);
+          const kinematics::IkSolutions all = solver.solve_all(target, seed, 8 * params.max_attempts);
           qs = all.solutions;
           if (all.status == kinematics::IkStatus::timeout) {
             r.status = all.status;
-            r.reason = fmt::format("timeout: the {:.0f} ms safety net stopped the search for all solutions after {} attempts", a->timeout_ms,
+            r.reason = fmt::format("timeout: the {:.0f} ms safety net stopped the search for all solutions after {} attempts", params.timeout_ms,
                                    all.attempts);
           }
         }

@@ -17,8 +17,9 @@ void add_threads_option(CLI::App& cmd, int& threads) {
   cmd.add_option("--threads", threads, "CPU threads (0: one per hardware thread)")->capture_default_str()->check(CLI::Range(0, 256));
 }
 
-void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run) {
-  // ara make-seg-data
+namespace {
+// ara make-seg-data
+void add_make_seg_data_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   struct DataArgs {
     std::string out;
     bench::SegDataOptions o;
@@ -35,8 +36,10 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
                               bench::inspection_intrinsics().height, d->out, 100 * r["defect_fraction"].get<double>()));
     };
   });
+}
 
-  // ara train
+// ara train
+void add_train_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   struct TrainArgs {
     std::string data, out, checkpoint;
     int width = 8, threads = 0;
@@ -59,11 +62,21 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
   train->add_option("--resume", t->p.resume, "continue from a checkpoint");
   train->add_option("--val-fraction", t->p.validation_fraction, "share held out for validation")->capture_default_str();
   add_threads_option(*train, t->threads);
-  train->callback([t, &out, &run] {
-    run = [t, &out] {
-      t->p.net.widths = {t->width, 2 * t->width, 4 * t->width, 4 * t->width, 4 * t->width};
-      t->p.net.skips = !t->no_skips;
-      if (!t->crop.empty()) t->p.augment.crop_width = t->crop[0], t->p.augment.crop_height = t->crop[1];
+  train->callback([t, train, &out, &run] {
+    run = [t, train, &out] {
+      // The configuration's inspection.train, and over it what the command line gives.
+      inspection::TrainParams p = config().inspection.train;
+      const auto given = [&](const char* option) { return train->count(option) > 0; };
+      if (given("--epochs")) p.epochs = t->p.epochs;
+      if (given("--lr")) p.learning_rate = t->p.learning_rate;
+      if (given("--batch")) p.batch = t->p.batch;
+      if (given("--seed")) p.seed = t->p.seed;
+      if (given("--resume")) p.resume = t->p.resume;
+      if (given("--val-fraction")) p.validation_fraction = t->p.validation_fraction;
+      if (given("--width")) p.net.widths = {t->width, 2 * t->width, 4 * t->width, 4 * t->width, 4 * t->width};
+      if (t->no_skips) p.net.skips = false;
+      if (!t->crop.empty()) p.augment.crop_width = t->crop[0], p.augment.crop_height = t->crop[1];
+      t->p = p;
       t->p.checkpoint = t->checkpoint.empty() ? t->out + ".ckpt" : t->checkpoint;
       const int threads = inspection::set_inference_threads(t->threads);
       const std::vector<inspection::SegSample> data = inspection::read_seg_dataset(t->data);
@@ -100,8 +113,10 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
                               r.epochs.size(), r.train_images, r.validation_images, best, r.best_epoch, t->out));
     };
   });
+}
 
-  // ara eval-seg
+// ara eval-seg
+void add_eval_seg_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   struct EvalArgs {
     std::string data;
     DataFile model{kSegModel};
@@ -122,8 +137,10 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
                            r.precision, r.recall));
     };
   });
+}
 
-  // ara segment
+// ara segment
+void add_segment_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   struct SegArgs {
     std::vector<std::string> images;
     DataFile model{kSegModel};
@@ -160,8 +177,10 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
       out.emit({{"images", files}}, fmt::format("segmented {} image(s) -> {}", s->images.size(), s->out));
     };
   });
+}
 
-  // ara defect-map
+// ara defect-map
+void add_defect_map_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   struct MapArgs {
     std::string world;
     DataFile model{kSegModel};
@@ -192,8 +211,10 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
       out.emit(r, human);
     };
   });
+}
 
-  // ara bench segment (the bench verb is registered before this one)
+// ara bench segment (the bench verb is registered before this one)
+void add_bench_segment_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   auto b = std::make_shared<bench::SegBenchOptions>();
   auto bmodel = std::make_shared<DataFile>(kSegModel);
   CLI::App* bench = app.get_subcommand("bench")->add_subcommand("segment", "median inference time per 320x240 image with the shipped model");
@@ -209,6 +230,17 @@ void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run
                               r["threads"].get<int>(), r["parameters"].get<std::size_t>(), r["cpu"].get<std::string>()));
     };
   });
+}
+
+}  // namespace
+
+void add_inspection_verbs(CLI::App& app, Output& out, std::function<void()>& run) {
+  add_make_seg_data_verb(app, out, run);
+  add_train_verb(app, out, run);
+  add_eval_seg_verb(app, out, run);
+  add_segment_verb(app, out, run);
+  add_defect_map_verb(app, out, run);
+  add_bench_segment_verb(app, out, run);
 }
 
 }  // namespace ara::app

@@ -33,7 +33,7 @@ void add_localize_verb(CLI::App& app, Output& out, std::function<void()>& run) {
         throw core::InputError(fmt::format("--intrinsics: {}", e.what()));
       }
       const localization::MarkerMap map = localization::load_marker_map(a->map);
-      const localization::Localization loc = localization::localize(image, K, map, core::pose_from_7(a->extrinsics));
+      const localization::Localization loc = localization::localize(image, K, map, core::pose_from_7(a->extrinsics), config().localization);
       nlohmann::json markers = nlohmann::json::array();
       std::string human = fmt::format("{}\n", localization::to_string(loc.status));
       for (const auto& m : loc.markers) {

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
     ara::app::add_sim_verb(app, out, run);
     ara::app::add_ik_verb(app, out, run);
     ara::app::add_bench_verb(app, out, run);
+    ara::app::add_config_verb(app, out, run);
     // Listed for --help; never parsed here (main hands them to ara-inspection first).
     for (const auto& v : ara::app::inspection_verbs()) app.add_subcommand(v, "inspection: see `ara " + v + " --help`");
     app.get_subcommand("bench")->add_subcommand("segment", "inspection: see `ara bench segment --help`");

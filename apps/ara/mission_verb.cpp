@@ -45,6 +45,7 @@ void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run) {
     int threads = 0;
     std::uint64_t generated = 0;
     int batch = 0;
+    double max_time = 0;  // 0: mission.executive.max_sim_time_s
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("mission", "the autonomous mission on the simulated robot: perceive, drive and inspect, jump, on to the next member");
@@ -59,7 +60,7 @@ void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   cmd->add_option("--seed", a->o.seed, "sensor noise, as-built error and planner seed")->capture_default_str();
   cmd->add_option("--fault", a->faults, "inject kind[:foot|:joint][:value][@time] (as ara sim)");
   cmd->add_option("--as-built", a->o.as_built_m, "m: the drawing's members are off the built ones by up to this")->capture_default_str();
-  cmd->add_option("--max-time", a->o.max_sim_time_s, "s of robot time before the mission is aborted")->capture_default_str()->check(CLI::Range(1.0, 1e5));
+  cmd->add_option("--max-time", a->max_time, "s of robot time before the mission is aborted (default: mission.executive.max_sim_time_s)")->check(CLI::Range(1.0, 1e5));
   cmd->add_option("--out", a->out_dir, "directory for report.json, top.png, oblique.png, timeline.png, storyboard_jumpN.png and mission.mp4")->required();
   add_data_option(*cmd, "--urdf", a->urdf, "robot model");
   add_data_option(*cmd, "--robot", a->robot, "robot facts");
@@ -74,6 +75,10 @@ void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       for (const auto& f : a->faults) a->o.faults.push_back(sim::parse_fault(f));
       a->o.out_dir = a->out_dir;
       a->o.progress = true;
+      a->o.mission = config().mission_params();
+      if (a->max_time > 0) a->o.mission.max_sim_time_s = a->max_time;
+      a->o.drawing = config().mission.drawing;
+      a->o.sim = config().sim_params();
       const kinematics::RobotModel robot = kinematics::load_robot_model(a->urdf.path());
       const core::RobotFacts facts = core::load_robot_facts(a->robot.path());
       const inspection::Segmenter model = inspection::Segmenter::load(a->model.path());

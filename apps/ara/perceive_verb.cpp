@@ -23,14 +23,12 @@ struct PerceiveArgs {
   std::vector<double> extrinsics;
   DataFile robot{kRobotFacts};
   std::vector<double> roi_z;
-  std::string config;
-  std::string camera_config;
   std::string viz;
   std::uint64_t seed = 1;
 };
 
 std::string summary(const perception::Decision& d) {
-  std::string s = fmt::format("mode {} (paper: S = {}, S_pa {} S_am {} S_hc {})\n", perception::to_string(d.mode),
+  std::string s = fmt::format("{}: mode {} (paper: S = {}, S_pa {} S_am {} S_hc {})\n", perception::to_string(d.status), perception::to_string(d.mode),
                               d.paper.switch_on, d.paper.plane_available, d.paper.area_available, d.paper.height_available);
   if (d.target)
     s += fmt::format("target {} (margin {:.3f} m)\n", core::format_pose(d.target->pose), d.target->margin_m);
@@ -50,14 +48,11 @@ void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   add_pose_option(*cmd, "--extrinsics", a->extrinsics, "T_base_camera of the optical frame (default: the robot file's camera_mount)");
   add_data_option(*cmd, "--robot", a->robot, "robot facts: the camera mount and the foot's footprint");
   cmd->add_option("--roi-z", a->roi_z, "pass-through limits on camera z (m)")->expected(2)->type_name("MIN MAX");
-  cmd->add_option("--config", a->config, "perception parameters (YAML, see config/perception.yaml)");
-  cmd->add_option("--camera-config", a->camera_config, "with --world: camera model (config/camera.yaml)");
   cmd->add_option("--seed", a->seed, "with --world: noise seed")->capture_default_str();
   cmd->add_option("--viz", a->viz, "draw the paper's Fig. 11 and 12 for this frame (PNG)");
   cmd->callback([a, &out, &run] {
     run = [a, &out] {
-      perception::SwitchingParams params =
-          a->config.empty() ? perception::SwitchingParams{} : perception::SwitchingParams::load(a->config);
+      perception::SwitchingParams params = config().perception;
       if (!a->roi_z.empty()) {
         params.preprocess.pass_axis = 2;
         params.preprocess.pass_min = a->roi_z[0];
@@ -72,9 +67,7 @@ void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
         if (!a->cloud.empty()) throw core::InputError("perceive: give a CLOUD or --world, not both");
         world::World w = world::load_world(a->world);
         const Eigen::Isometry3d T_world_camera = camera_pose(w, a->camera, a->view, "perceive --world");
-        const world::CameraModel model =
-            a->camera_config.empty() ? world::CameraModel{} : world::CameraModel::load(a->camera_config);
-        cloud = world::RgbdCamera(std::move(w), model).render(T_world_camera, a->seed).cloud;
+        cloud = world::RgbdCamera(std::move(w), config().camera).render(T_world_camera, a->seed).cloud;
       } else if (!a->cloud.empty()) {
         cloud = core::read_pcd(a->cloud);
       } else {
@@ -88,17 +81,16 @@ void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   });
 
   auto e = std::make_shared<bench::EvalOptions>();
-  auto config = std::make_shared<std::string>();
   auto robot = std::make_shared<DataFile>(kRobotFacts);
   CLI::App* eval = app.add_subcommand("eval", "accuracy against ground truth");
   eval->require_subcommand(1);
   CLI::App* ep = eval->add_subcommand("perception", "ours and the paper's method over the seeded scene suite");
   ep->add_option("--seed", e->seed, "scene and noise seed")->capture_default_str();
-  ep->add_option("--config", *config, "perception parameters (YAML)");
   add_data_option(*ep, "--robot", *robot, "robot facts: the camera mount and the foot's footprint (YAML)");
-  ep->callback([e, config, robot, &out, &run] {
-    run = [e, config, robot, &out] {
-      if (!config->empty()) e->params = perception::SwitchingParams::load(*config);
+  ep->callback([e, robot, &out, &run] {
+    run = [e, robot, &out] {
+      e->params = config().perception;
+      e->camera = config().camera;
       e->robot_yaml = robot->path();
       const nlohmann::json r = bench::summarise(bench::evaluate_scenes(*e));
       std::string human = fmt::format("{} scenes (seed {})\n", r["scenes"].get<int>(), e->seed);

@@ -49,7 +49,7 @@ void add_plan_jump_verb(CLI::App& app, Output& out, std::function<void()>& run) 
       const Eigen::Isometry3d T_world_base = core::pose_from_7(a->standing);
       const kinematics::RobotModel robot = kinematics::load_robot_model(a->urdf.path());
       const core::RobotFacts facts = core::load_robot_facts(a->robot.path());
-      planning::JumpExecutionParams jump_params;
+      planning::JumpExecutionParams jump_params = config().planning;
       jump_params.footprint_length = facts.footprint_length;
       jump_params.footprint_width = facts.footprint_width;
       const Eigen::Isometry3d T_base_world = T_world_base.inverse();

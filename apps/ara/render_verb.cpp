@@ -18,7 +18,6 @@ struct RenderArgs {
   std::string out;
   std::string rgb;
   std::string labels;
-  std::string config;
   std::string format = "binary";
   std::uint64_t seed = 1;
 };
@@ -41,7 +40,6 @@ void add_render_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   cmd->add_option("--out", args->out, "output point cloud (PCD)")->required();
   cmd->add_option("--rgb", args->rgb, "output colour image (PNG)");
   cmd->add_option("--labels", args->labels, "output ground-truth labels (16-bit PNG: member index + 1, bit 15 = corroded)");
-  cmd->add_option("--config", args->config, "camera model (YAML, see config/camera.yaml)");
   cmd->add_option("--format", args->format, "PCD encoding: ascii, binary, binary_compressed")->capture_default_str();
   cmd->add_option("--seed", args->seed, "noise seed")->capture_default_str();
   cmd->callback([args, &out, &run] {
@@ -49,7 +47,7 @@ void add_render_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       const auto format = parse_format(args->format);
       world::World w = world::load_world(args->world);
       const Eigen::Isometry3d T_world_camera = camera_pose(w, args->camera, args->view, "render");
-      const world::CameraModel model = args->config.empty() ? world::CameraModel{} : world::CameraModel::load(args->config);
+      const world::CameraModel& model = config().camera;
       const world::RgbdCamera camera(std::move(w), model);
       const auto t0 = std::chrono::steady_clock::now();
       const world::RgbdFrame frame = camera.render(T_world_camera, args->seed);

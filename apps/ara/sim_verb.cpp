@@ -17,7 +17,7 @@ nlohmann::json scenario_json(const sim::ScenarioResult& r) {
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : r.events) events.push_back({{"t", e.t}, {"what", e.what}});
   nlohmann::json j = {{"scenario", r.scenario},
-                      {"outcome", r.outcome},
+                      {"status", sim::to_string(r.status)},
                       {"reason", r.reason},
                       {"fell", r.fall.fell},
                       {"fall", r.fall.fell ? nlohmann::json{{"time_s", r.fall.time_s}, {"cause", r.fall.cause}} : nlohmann::json(nullptr)},
@@ -73,6 +73,7 @@ void add_sim_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       const kinematics::RobotModel robot = kinematics::load_robot_model(a->urdf.path());
       const core::RobotFacts facts = core::load_robot_facts(a->robot.path());
       sim::ScenarioOptions o;
+      o.sim = config().sim_params();
       o.scenario = sim::scenario_from_string(a->scenario);
       o.seed = a->seed;
       for (const auto& f : a->faults) o.faults.push_back(sim::parse_fault(f));
@@ -98,7 +99,7 @@ void add_sim_verb(CLI::App& app, Output& out, std::function<void()>& run) {
           te.x.push_back(s.t), te.y.push_back(1e3 * s.tracking_error_rad);
         }
         write_plot(a->plot, {{ga, gb}, {fa, fb}, {da, db}, {te}},
-                   {fmt::format("{} ({}): magnet array gaps over time (s)", r.scenario, r.outcome), "magnets' pull on each foot (N)",
+                   {fmt::format("{} ({}): magnet array gaps over time (s)", r.scenario, sim::to_string(r.status)), "magnets' pull on each foot (N)",
                     "each foot's displacement from where it settled (mm)", "arm tracking error (mrad)"},
                    {false, false, false, false});
       }
@@ -109,7 +110,7 @@ void add_sim_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       if (r.scenario == "jump" && r.landing_error_mm >= 0)
         what = fmt::format("tracking within {:.1f} mrad; foot B landed {:.2f} mm / {:.2f} deg from FK of the plan, foot A followed to {:.2f} mm",
                            1e3 * r.tracking_max_rad, r.landing_error_mm, r.landing_error_deg, r.follower_error_mm);
-      out.emit(scenario_json(r), fmt::format("{}: {}{} after {:.2f} s simulated ({:.1f}x real time); {}", r.scenario, r.outcome,
+      out.emit(scenario_json(r), fmt::format("{}: {}{} after {:.2f} s simulated ({:.1f}x real time); {}", r.scenario, sim::to_string(r.status),
                                              r.reason.empty() ? "" : " (" + r.reason + ")", r.sim_time_s, r.realtime_factor, what));
     };
   });

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "ara/core/error.hpp"
+#include "ara/core/params.hpp"
 #include "ara/core/pose.hpp"
 
 namespace ara::core {
@@ -214,13 +215,7 @@ void YamlMap::finish() const {
 }
 
 CameraIntrinsics read_intrinsics(const YamlMap& map, CameraIntrinsics k) {
-  map.read("width", k.width);
-  map.read("height", k.height);
-  map.read("fx", k.fx);
-  map.read("fy", k.fy);
-  map.read("cx", k.cx);
-  map.read("cy", k.cy);
-  map.finish();
+  read_params(map, k);
   k.validate();
   return k;
 }

@@ -4,6 +4,7 @@
 
 #include "ara/core/config.hpp"
 #include "ara/core/error.hpp"
+#include "ara/core/params.hpp"
 #include "ara/core/validate.hpp"
 
 namespace ara::core {
@@ -43,40 +44,11 @@ void RobotFacts::validate() const {
 RobotFacts parse_robot_facts(const std::string& yaml, const std::string& source) {
   const YamlMap root = YamlMap::parse(yaml, source);
   const YamlMap robot = root.map("robot");
+  // Required: the camera mount and the footprint (asked first, so that their absence is named).
+  robot.map("camera_mount");
+  robot.get<Eigen::Vector2d>("foot_footprint");
   RobotFacts f;
-  f.T_base_camera = read_pose(robot.map("camera_mount"));
-  const Eigen::Vector2d footprint = robot.get<Eigen::Vector2d>("foot_footprint");
-  f.footprint_length = footprint.x();
-  f.footprint_width = footprint.y();
-  robot.read("foot_body", f.foot_body);
-  if (robot.has("wheels")) {
-    const YamlMap w = robot.map("wheels");
-    w.read("radius", f.wheels.radius);
-    w.read("track", f.wheels.track);
-    w.read("max_speed", f.wheels.max_speed);
-    w.read("encoder_ticks", f.wheels.encoder_ticks);
-    w.read("stall_torque", f.wheels.stall_torque);
-    w.read("friction", f.wheels.friction);
-    w.finish();
-  }
-  if (robot.has("magnets")) {
-    const YamlMap m = robot.map("magnets");
-    m.read("length", f.magnets.length);
-    m.read("width", f.magnets.width);
-    m.read("force_contact_n", f.magnets.force_contact_n);
-    m.read("gap_scale_m", f.magnets.gap_scale_m);
-    m.read("released_gap_m", f.magnets.released_gap_m);
-    m.read("friction", f.magnets.friction);
-    m.finish();
-  }
-  if (robot.has("masses")) {
-    const YamlMap m = robot.map("masses");
-    m.read("foot_kg", f.masses.foot_kg);
-    m.read("link_kg", f.masses.link_kg);
-    m.read("camera_kg", f.masses.camera_kg);
-    m.finish();
-  }
-  robot.finish();
+  read_params(robot, f);
   root.finish();
   try {
     f.validate();

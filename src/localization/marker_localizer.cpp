@@ -23,7 +23,14 @@ const MapMarker* MarkerMap::find(const std::string& dictionary, int id) const {
   return nullptr;
 }
 
-const char* to_string(LocalizationStatus s) { return s == LocalizationStatus::ok ? "ok" : "no_marker"; }
+const char* to_string(LocalizationStatus s) {
+  switch (s) {
+    case LocalizationStatus::ok: return "ok";
+    case LocalizationStatus::no_marker: return "no_marker";
+    case LocalizationStatus::no_usable_marker: return "no_usable_marker";
+  }
+  return "no_marker";
+}
 
 void LocalizerParams::validate() const {
   core::require_non_negative("localizer.border_margin_px", border_margin_px);
@@ -184,6 +191,7 @@ Localization localize(const core::RgbImage& image, const core::CameraIntrinsics&
     }
   }
   if (used_markers.empty()) {
+    out.status = out.markers.empty() ? LocalizationStatus::no_marker : LocalizationStatus::no_usable_marker;
     out.reason = out.markers.empty() ? "no marker detected" : "no usable marker: " + out.markers.front().rejected;
     return out;
   }

@@ -12,6 +12,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "ara/core/error.hpp"
+
 namespace ara::perception {
 namespace {
 
@@ -19,7 +21,7 @@ template <class T>
 [[noreturn]] void throw_field(const char* field, const char* rule, T value) {
   std::ostringstream msg;
   msg << field << " must be " << rule << ", got " << value;
-  throw std::invalid_argument(msg.str());
+  throw core::ParameterError(msg.str());
 }
 
 // A point in the cloud's best-fit plane coordinates. The cloud's are float (like its points, and half

@@ -27,12 +27,8 @@ void SwitchingParams::validate() const {
   preprocess.validate();
   planes.validate();
   footing.validate();
-  try {
-    boundary.validate();
-    area.validate();
-  } catch (const std::invalid_argument& e) {
-    throw core::ParameterError(e.what());
-  }
+  boundary.validate();
+  area.validate();
   core::require_finite("base_height", base_height);
   core::require_non_negative("height_tolerance", height_tolerance);
   core::require_in_range("attitude_tolerance_deg", attitude_tolerance_deg, 0, 90);
@@ -59,15 +55,16 @@ double view_near_limit(const core::CameraIntrinsics& camera, const Eigen::Isomet
   return best;
 }
 
-namespace {
-// The footprint is a robot fact (config/robot.yaml): one place for it, and a pointer there.
-void reject_footprint(const core::YamlMap& m) {
-  for (const char* key : {"length", "width"})
-    if (m.has(key))
-      throw core::InputError(fmt::format("{}: the foot's footprint is a robot fact: set robot.foot_footprint in config/robot.yaml",
-                                         m.where(key)));
+void reject_footprint_keys(const core::YamlMap& perception) {
+  for (const char* group : {"area", "footing"}) {
+    if (!perception.has(group)) continue;
+    const core::YamlMap m = perception.map(group);
+    for (const char* key : {"length", "width"})
+      if (m.has(key))
+        throw core::InputError(fmt::format("{}: the foot's footprint is a robot fact: set robot.foot_footprint in config/robot.yaml",
+                                           m.where(key)));
+  }
 }
-}  // namespace
 
 void SwitchingParams::set_footprint(double length, double width) {
   area.length = footing.length = length;
@@ -76,60 +73,9 @@ void SwitchingParams::set_footprint(double length, double width) {
 }
 
 SwitchingParams SwitchingParams::from_yaml(const core::YamlMap& map) {
+  reject_footprint_keys(map);
   SwitchingParams p;
-  if (map.has("preprocess")) {
-    const core::YamlMap m = map.map("preprocess");
-    m.read("pass_axis", p.preprocess.pass_axis);
-    m.read("pass_min", p.preprocess.pass_min);
-    m.read("pass_max", p.preprocess.pass_max);
-    m.read("voxel_leaf", p.preprocess.voxel_leaf);
-    m.read("max_abs_coordinate", p.preprocess.max_abs_coordinate);
-    m.read("pixel_stride", p.preprocess.pixel_stride);
-    m.finish();
-  }
-  if (map.has("planes")) {
-    const core::YamlMap m = map.map("planes");
-    m.read("distance_threshold", p.planes.distance_threshold);
-    m.read("max_iterations", p.planes.max_iterations);
-    m.read("confidence", p.planes.confidence);
-    m.read("max_planes", p.planes.max_planes);
-    m.read("min_plane_points", p.planes.min_plane_points);
-    m.read("piece_cell", p.planes.piece_cell);
-    m.read("min_piece_points", p.planes.min_piece_points);
-    m.read("seed", p.planes.seed);
-    m.finish();
-  }
-  if (map.has("boundary")) {
-    const core::YamlMap m = map.map("boundary");
-    m.read("slicing", p.boundary.slicing);
-    m.finish();
-  }
-  if (map.has("area")) {
-    const core::YamlMap m = map.map("area");
-    m.read("n", p.area.n);
-    m.read("m", p.area.m);
-    m.read("t", p.area.t);
-    reject_footprint(m);
-    m.finish();
-  }
-  if (map.has("footing")) {
-    const core::YamlMap m = map.map("footing");
-    reject_footprint(m);
-    m.read("cell", p.footing.cell);
-    m.read("hole_close", p.footing.hole_close);
-    m.read("safety_margin", p.footing.safety_margin);
-    m.read("yaw_step_deg", p.footing.yaw_step_deg);
-    m.read("margin_saturation", p.footing.margin_saturation);
-    m.read("candidate_separation", p.footing.candidate_separation);
-    m.read("max_candidates_per_surface", p.footing.max_candidates_per_surface);
-    m.finish();
-  }
-  map.read("base_height", p.base_height);
-  map.read("height_tolerance", p.height_tolerance);
-  map.read("attitude_tolerance_deg", p.attitude_tolerance_deg);
-  map.read("continuation_tolerance", p.continuation_tolerance);
-  if (map.has("camera")) p.camera = core::read_intrinsics(map.map("camera"));
-  map.finish();
+  core::read_params(map, p);
   p.validate();
   return p;
 }
@@ -163,42 +109,23 @@ bool better(const Footprint& a, const Footprint& b, double saturation, const Eig
 }
 }  // namespace
 
-const Decision& SwitchingPerception::perceive(const core::Cloud& cloud, const Eigen::Isometry3d& T_base_camera) {
-  if (!T_base_camera.matrix().allFinite()) throw core::InputError("perceive: extrinsics T_base_camera are not finite");
-  const auto t_start = Clock::now();
-  const SwitchingParams& P = params_;
-  Decision& d = decision_;
-  d = Decision{};
-  d.input_points = cloud.size();
-
-  auto t0 = Clock::now();
-  d.filtered_points = voxels_.filter(cloud, P.preprocess, filtered_);
-  d.downsampled_points = filtered_.size();
-  d.timing.preprocess_ms = ms_since(t0);
-  surfaces_.clear();
-  if (cloud.size() == 0) d.reasons.push_back("empty cloud");
-  if (filtered_.size() < 3) {
-    d.reasons.push_back(fmt::format("{} valid points in the region of interest (axis {} in [{}, {}] m): no surface",
-                                    filtered_.size(), P.preprocess.pass_axis, P.preprocess.pass_min, P.preprocess.pass_max));
-    d.reasons.push_back("mode none: no surface offers a supported landing");
-    d.timing.total_ms = ms_since(t_start);
-    return d;
+const char* to_string(DecisionStatus s) {
+  switch (s) {
+    case DecisionStatus::mobile: return "mobile";
+    case DecisionStatus::inchworm: return "inchworm";
+    case DecisionStatus::no_points: return "no_points";
+    case DecisionStatus::no_surface: return "no_surface";
+    case DecisionStatus::no_landing: return "no_landing";
   }
+  return "no_landing";
+}
 
-  t0 = Clock::now();
-  planes_.detect(filtered_, P.planes, surfaces_);
-  d.timing.planes_ms = ms_since(t0);
-
-  if (!near_limit_for_.isApprox(T_base_camera, 1e-12)) {
-    near_limit_x_ = view_near_limit(P.camera, T_base_camera, P.preprocess, P.base_height, P.footing.width / 2);
-    near_limit_for_ = T_base_camera;
-  }
-  d.view_near_limit_x = near_limit_x_;
-  // Reports in the base frame.
+std::vector<SurfaceReport> report_surfaces(const std::vector<Surface>& surfaces, const Eigen::Isometry3d& T_base_camera,
+                                           const SwitchingParams& P, double view_near_limit_x) {
+  std::vector<SurfaceReport> reports;
   const Eigen::Matrix3d R = T_base_camera.linear();
   const double cos_level = std::cos(P.attitude_tolerance_deg * std::numbers::pi / 180.0);
-  for (std::size_t i = 0; i < surfaces_.size(); ++i) {
-    const Surface& s = surfaces_[i];
+  for (const Surface& s : surfaces) {
     SurfaceReport r;
     r.centroid = T_base_camera * s.area_centroid;
     r.mean = T_base_camera * s.centroid;
@@ -213,89 +140,88 @@ const Decision& SwitchingPerception::perceive(const core::Cloud& cloud, const Ei
     // between the foot and the nearest point in view is unseen and taken to be continuous.
     for (const auto& q : s.inliers) {
       const Eigen::Vector3d b = T_base_camera * q.cast<double>();
-      if (std::abs(b.y()) <= P.footing.width / 2 && b.x() <= near_limit_x_ + P.continuation_tolerance) {
+      if (std::abs(b.y()) <= P.footing.width / 2 && b.x() <= view_near_limit_x + P.continuation_tolerance) {
         r.reaches_robot = true;
         break;
       }
     }
-    d.surfaces.push_back(r);
+    reports.push_back(r);
   }
+  return reports;
+}
 
-  // Ours: every supported placement on every surface.
-  t0 = Clock::now();
-  footprints_.clear();
-  const Eigen::Vector3d robot_in_camera = T_base_camera.inverse().translation();
-  for (std::size_t i = 0; i < surfaces_.size(); ++i) {
-    const std::size_t before = footprints_.size();
-    footing_.find(surfaces_[i], static_cast<int>(i), P.footing, robot_in_camera, footprints_);
-    d.surfaces[i].footprints = static_cast<int>(footprints_.size() - before);
+void find_footing(const std::vector<Surface>& surfaces, const FootingParams& P, const Eigen::Vector3d& robot_in_camera,
+                  FootingFinder& finder, std::vector<Footprint>& ranked, std::vector<SurfaceReport>& reports) {
+  ranked.clear();
+  for (std::size_t i = 0; i < surfaces.size(); ++i) {
+    const std::size_t before = ranked.size();
+    finder.find(surfaces[i], static_cast<int>(i), P, robot_in_camera, ranked);
+    if (i < reports.size()) reports[i].footprints = static_cast<int>(ranked.size() - before);
   }
-  d.timing.footing_ms = ms_since(t0);
+  std::sort(ranked.begin(), ranked.end(), [&](const Footprint& a, const Footprint& b) {
+    return better(a, b, P.margin_saturation, robot_in_camera);
+  });
+}
 
-  // The paper's S on the largest plane (Eq. 1-4, Algorithms 1 and 2), in the camera frame as the paper does.
-  t0 = Clock::now();
-  PaperResult& paper = d.paper;
-  paper.plane_available = !surfaces_.empty();  // Eq. 2
-  if (paper.plane_available) {
-    std::size_t largest = 0;
-    for (std::size_t i = 1; i < surfaces_.size(); ++i)
-      if (surfaces_[i].inliers.size() > surfaces_[largest].inliers.size()) largest = i;
-    const Surface& s = surfaces_[largest];
-    paper.surface = static_cast<int>(largest);
-    const Points boundary = estimate_boundary(s.inliers, P.boundary);
-    paper.area = check_area(boundary, s.centroid, s.normal, P.area);
-    paper.area_available = paper.area.area_available;
-    paper.height_available = d.surfaces[largest].at_base_height;  // Eq. 3-4
-    paper.switch_on = paper.plane_available && paper.area_available && paper.height_available;  // Eq. 1
-    for (const auto& q : boundary) paper.boundary.push_back((T_base_camera * q.cast<double>()).cast<float>());
-    if (paper.area_available) paper.landing = Landing{T_base_camera * paper.area.pose, -1.0, paper.surface};
-  }
-  d.timing.paper_ms = ms_since(t0);
+PaperResult paper_checks(const std::vector<Surface>& surfaces, const std::vector<SurfaceReport>& reports,
+                         const Eigen::Isometry3d& T_base_camera, const SwitchingParams& P) {
+  PaperResult paper;
+  paper.plane_available = !surfaces.empty();  // Eq. 2
+  if (!paper.plane_available) return paper;
+  std::size_t largest = 0;
+  for (std::size_t i = 1; i < surfaces.size(); ++i)
+    if (surfaces[i].inliers.size() > surfaces[largest].inliers.size()) largest = i;
+  const Surface& s = surfaces[largest];
+  paper.surface = static_cast<int>(largest);
+  const Points boundary = estimate_boundary(s.inliers, P.boundary);
+  paper.area = check_area(boundary, s.centroid, s.normal, P.area);
+  paper.area_available = paper.area.area_available;
+  paper.height_available = reports.at(largest).at_base_height;  // Eq. 3-4
+  paper.switch_on = paper.plane_available && paper.area_available && paper.height_available;  // Eq. 1
+  for (const auto& q : boundary) paper.boundary.push_back((T_base_camera * q.cast<double>()).cast<float>());
+  if (paper.area_available) paper.landing = Landing{T_base_camera * paper.area.pose, -1.0, paper.surface};
+  return paper;
+}
 
-  // Decision.
-  t0 = Clock::now();
+void decide(const std::vector<Footprint>& ranked, const Eigen::Isometry3d& T_base_camera, Decision& d) {
   int standing = -1;
-  for (std::size_t i = 0; i < surfaces_.size(); ++i) {
+  for (std::size_t i = 0; i < d.surfaces.size(); ++i) {
     const SurfaceReport& r = d.surfaces[i];
-    if (r.at_base_height && r.level && r.reaches_robot &&
-        (standing < 0 || r.inliers > d.surfaces[standing].inliers))
+    if (r.at_base_height && r.level && r.reaches_robot && (standing < 0 || r.inliers > d.surfaces[standing].inliers))
       standing = static_cast<int>(i);
   }
   if (standing >= 0) d.surfaces[standing].standing = true;
-  std::sort(footprints_.begin(), footprints_.end(), [&](const Footprint& a, const Footprint& b) {
-    return better(a, b, P.footing.margin_saturation, robot_in_camera);
-  });
   const Footprint* chosen = nullptr;
-  if (standing >= 0) {
-    for (const auto& f : footprints_)
-      if (f.surface == standing) {
-        chosen = &f;
-        break;
-      }
-  }
+  for (const auto& f : ranked)
+    if (standing >= 0 && f.surface == standing) {
+      chosen = &f;
+      break;
+    }
   if (chosen) {
     d.mode = Mode::mobile;
-    d.reasons.push_back(fmt::format("surface {} continues ahead at base height and level, with a supported footprint: mobile",
-                                    standing));
+    d.status = DecisionStatus::mobile;
+    d.reason = fmt::format("surface {} continues ahead at base height and level, with a supported footprint: mobile", standing);
   } else {
-    if (standing >= 0)
-      d.reasons.push_back(fmt::format("surface {} continues ahead at base height but no footprint fits on it", standing));
-    else
-      d.reasons.push_back("no surface continues ahead at base height and level");
-    for (const auto& f : footprints_)
+    d.reasons.push_back(standing >= 0 ? fmt::format("surface {} continues ahead at base height but no footprint fits on it", standing)
+                                      : std::string("no surface continues ahead at base height and level"));
+    for (const auto& f : ranked)
       if (f.surface != standing) {
         chosen = &f;
         break;
       }
     if (chosen) {
       d.mode = Mode::inchworm;
-      d.reasons.push_back(fmt::format("surface {} offers a supported landing: inchworm", chosen->surface));
+      d.status = DecisionStatus::inchworm;
+      d.reason = fmt::format("surface {} offers a supported landing: inchworm", chosen->surface);
     } else {
       d.mode = Mode::none;
-      d.reasons.push_back("mode none: no surface offers a supported landing");
+      d.status = d.surfaces.empty() ? DecisionStatus::no_surface : DecisionStatus::no_landing;
+      d.reason = d.surfaces.empty() ? "no plane in the region of interest: mode none"
+                                    : "mode none: no surface offers a supported landing";
     }
   }
-  for (std::size_t i = 0; i < surfaces_.size(); ++i) {
+  d.reasons.push_back(d.reason);
+  for (std::size_t i = 0; i < d.surfaces.size(); ++i) {
     const SurfaceReport& r = d.surfaces[i];
     d.reasons.push_back(fmt::format("surface {}: {} points, {:.3f} m2, height {:+.3f} m{}, attitude {:.1f} deg{}, {}{} placements",
                                     i, r.inliers, r.area_m2, r.height_m, r.at_base_height ? "" : " (not base height)",
@@ -303,13 +229,62 @@ const Decision& SwitchingPerception::perceive(const core::Cloud& cloud, const Ei
                                     r.reaches_robot ? "reaches the robot, " : "", r.footprints));
   }
   const int deciding = standing >= 0 ? standing : (chosen ? chosen->surface : -1);
-  d.plane_available = !surfaces_.empty();
+  d.plane_available = !d.surfaces.empty();
   d.area_available = chosen != nullptr;
   d.height_available = deciding >= 0 && d.surfaces[deciding].at_base_height && d.surfaces[deciding].level;
   d.switch_on = d.mode == Mode::mobile;
+  d.target.reset();
+  d.candidates.clear();
   if (chosen) d.target = to_base(*chosen, T_base_camera);
-  for (const auto& f : footprints_)
+  for (const auto& f : ranked)
     if (&f != chosen) d.candidates.push_back(to_base(f, T_base_camera));
+}
+
+const Decision& SwitchingPerception::perceive(const core::Cloud& cloud, const Eigen::Isometry3d& T_base_camera) {
+  if (!T_base_camera.matrix().allFinite()) throw core::InputError("perceive: extrinsics T_base_camera are not finite");
+  const auto t_start = Clock::now();
+  const SwitchingParams& P = params_;
+  Decision& d = decision_;
+  d = Decision{};
+  d.input_points = cloud.size();
+
+  auto t0 = Clock::now();  // 1. pre-process
+  d.filtered_points = voxels_.filter(cloud, P.preprocess, filtered_);
+  d.downsampled_points = filtered_.size();
+  d.timing.preprocess_ms = ms_since(t0);
+  surfaces_.clear();
+  footprints_.clear();
+  if (filtered_.size() < 3) {
+    d.status = DecisionStatus::no_points;
+    d.reason = fmt::format("{}{} valid points in the region of interest (axis {} in [{}, {}] m): no surface",
+                           cloud.size() == 0 ? "empty cloud: " : "", filtered_.size(), P.preprocess.pass_axis,
+                           P.preprocess.pass_min, P.preprocess.pass_max);
+    d.reasons.push_back(d.reason);
+    d.timing.total_ms = ms_since(t_start);
+    return d;
+  }
+
+  t0 = Clock::now();  // 2. planes, split into connected pieces
+  planes_.detect(filtered_, P.planes, surfaces_);
+  d.timing.planes_ms = ms_since(t0);
+
+  if (!near_limit_for_.isApprox(T_base_camera, 1e-12)) {
+    near_limit_x_ = view_near_limit(P.camera, T_base_camera, P.preprocess, P.base_height, P.footing.width / 2);
+    near_limit_for_ = T_base_camera;
+  }
+  d.view_near_limit_x = near_limit_x_;
+  d.surfaces = report_surfaces(surfaces_, T_base_camera, P, near_limit_x_);  // 3. the pieces in the base frame
+
+  t0 = Clock::now();  // 4. ours: every supported placement on every surface
+  find_footing(surfaces_, P.footing, T_base_camera.inverse().translation(), footing_, footprints_, d.surfaces);
+  d.timing.footing_ms = ms_since(t0);
+
+  t0 = Clock::now();  // 5. the paper's S on the largest plane (Eq. 1-4, Algorithms 1 and 2), in the camera frame as the paper does
+  d.paper = paper_checks(surfaces_, d.surfaces, T_base_camera, P);
+  d.timing.paper_ms = ms_since(t0);
+
+  t0 = Clock::now();  // 6. the decision
+  decide(footprints_, T_base_camera, d);
   d.timing.decision_ms = ms_since(t0);
   d.timing.total_ms = ms_since(t_start);
   return d;

@@ -15,6 +15,17 @@
 
 namespace ara::sim {
 
+const char* to_string(ScenarioStatus s) {
+  switch (s) {
+    case ScenarioStatus::held: return "held";
+    case ScenarioStatus::fell: return "fell";
+    case ScenarioStatus::completed: return "completed";
+    case ScenarioStatus::failed: return "failed";
+    case ScenarioStatus::faulted: return "faulted";
+  }
+  return "failed";
+}
+
 namespace {
 
 using control::MagnetMode;
@@ -140,13 +151,13 @@ struct Runner {
     }, timeout);
     const hal::MagnetReading m = body.magnets->read(f);
     if (m.status == MagnetStatus::fault) {
-      r.outcome = "faulted";
+      r.status = ScenarioStatus::faulted;
       r.reason = fmt::format("{} magnets: {}", hal::to_string(f), control::to_string(m.fault));
       event(r.reason);
       return false;
     }
     if (!ok && !sim.fall().fell) {
-      r.outcome = "failed";
+      r.status = ScenarioStatus::failed;
       r.reason = fmt::format("{} magnets did not reach {} within {:.1f} s (status {})", hal::to_string(f), control::to_string(mode), timeout,
                              control::to_string(m.status));
       event(r.reason);
@@ -160,7 +171,7 @@ struct Runner {
     const bool ok = until([&] { return !body.arm->moving(); }, (t.t.empty() ? 0.0 : t.t.back()) + 3.0);
     tracking = false;
     if (!ok && !sim.fall().fell) {
-      r.outcome = "failed";
+      r.status = ScenarioStatus::failed;
       r.reason = fmt::format("the arm did not finish {} (tracking error {:.3f} rad)", name, tracking_error());
       event(r.reason);
     }
@@ -171,7 +182,7 @@ struct Runner {
 void finish(ScenarioResult& r, const Simulation& sim, const std::chrono::steady_clock::time_point t0) {
   r.fall = sim.fall();
   if (r.fall.fell) {
-    r.outcome = "fell";
+    r.status = ScenarioStatus::fell;
     r.reason = fmt::format("fell at {:.3f} s: {}", r.fall.time_s, r.fall.cause);
   }
   r.mjcf = sim.mjcf();
@@ -260,10 +271,10 @@ ScenarioResult run_scenario(const world::World& world, const kinematics::RobotMo
         run.run(duration);
       }
     }
-    r.outcome = "held";
+    r.status = ScenarioStatus::held;
     for (Foot f : {Foot::a, Foot::b})
       if (sim.robot().magnets->read(f).status == MagnetStatus::fault) {
-        r.outcome = "faulted";
+        r.status = ScenarioStatus::faulted;
         r.reason = fmt::format("{} magnets: {}", hal::to_string(f), control::to_string(sim.robot().magnets->read(f).fault));
       }
     finish(r, sim, t0);
@@ -318,7 +329,7 @@ ScenarioResult run_scenario(const world::World& world, const kinematics::RobotMo
       r.odometry_error_mm = std::abs(r.odometry_m - r.travelled_m) * 1e3;
       run.event(fmt::format("travelled {:.4f} m, encoders say {:.4f} m", r.travelled_m, r.odometry_m));
     }
-    r.outcome = "completed";
+    r.status = ScenarioStatus::completed;
     finish(r, sim, t0);
     return r;
   }
@@ -346,7 +357,7 @@ ScenarioResult run_scenario(const world::World& world, const kinematics::RobotMo
   for (const Fault& f : o.faults) sim.inject(f);
   Runner run(sim, r, o);
   if (!plan) {
-    r.outcome = "failed";
+    r.status = ScenarioStatus::failed;
     r.reason = "the jump could not be planned: " + (plan.report.empty() ? plan.landing.reason : plan.report);
     finish(r, sim, t0);
     return r;
@@ -390,7 +401,7 @@ ScenarioResult run_scenario(const world::World& world, const kinematics::RobotMo
       }
     }
   }
-  if (ok) r.outcome = "completed";
+  if (ok) r.status = ScenarioStatus::completed;
   if (r.min_standing_adhesion_n > 1e8) r.min_standing_adhesion_n = 0;
   finish(r, sim, t0);
   return r;

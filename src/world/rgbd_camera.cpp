@@ -93,19 +93,7 @@ void CameraModel::validate() const {
 
 CameraModel CameraModel::from_yaml(const core::YamlMap& map) {
   CameraModel m;
-  if (map.has("intrinsics")) m.intrinsics = core::read_intrinsics(map.map("intrinsics"));
-  if (map.has("noise")) {
-    const core::YamlMap n = map.map("noise");
-    n.read("enabled", m.noise.enabled);
-    n.read("base", m.noise.base);
-    n.read("quadratic", m.noise.quadratic);
-    n.read("reference", m.noise.reference);
-    n.finish();
-  }
-  map.read("min_range", m.min_range);
-  map.read("max_range", m.max_range);
-  map.read("dropout", m.dropout);
-  map.finish();
+  core::read_params(map, m);
   m.validate();
   return m;
 }

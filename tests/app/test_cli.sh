@@ -61,9 +61,37 @@ head -c 400 "$tmp/step.pcd" > "$tmp/trunc.pcd"
 expect perceive-truncated 2 "truncated" -- "$ara" perceive "$tmp/trunc.pcd" --extrinsics $ex
 printf '# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA ascii\n' > "$tmp/empty.pcd"
 expect perceive-empty 0 '"mode":"none"' -- "$ara" --json perceive "$tmp/empty.pcd" --extrinsics $ex
-expect perceive-config-bad 2 "missing required key .perception." -- "$ara" perceive "$tmp/step.pcd" --extrinsics $ex --config "$src/config/camera.yaml"
+printf 'perceptoin:\n  planes: {max_planes: 3}\n' >"$tmp/typo.yaml"
+expect perceive-config-unknown-section 2 "typo.yaml:1:1: top level: unknown key 'perceptoin'" -- "$ara" perceive "$tmp/step.pcd" --extrinsics $ex --config "$tmp/typo.yaml"
+printf 'perception:\n  preprocess: {pass_min: 0.45, pass_max: 0.46}\n' >"$tmp/band.yaml"
+expect perceive-config-takes-effect 0 '"mode":"none"' -- "$ara" --json perceive "$tmp/step.pcd" --extrinsics $ex --config "$tmp/band.yaml"
 expect eval 0 '"decision_accuracy"' -- env -C / "$ara" --json eval perception  # the default --robot, found from the program
 expect bench-perception 0 '"pixel_stride":2' -- "$ara" --json bench perception --frames 2 --repeats 1 --robot "$src/config/robot.yaml"
+
+# ara config: every knob with its default and unit; the shipped config/*.yaml are the code's defaults;
+# --config overrides any of them, strictly, on every verb.
+mkdir "$tmp/nodata"
+sections=$(ARA_DATA_DIR="$tmp/nodata" "$ara" --json config print | jq -r '[.parameters[].key | split(".")[0]] | unique | join(" ")')
+[ "$(echo "$sections" | wc -w)" -eq 9 ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL config sections: $sections"; }
+for s in $sections; do
+  if ARA_DATA_DIR="$tmp/nodata" "$ara" config print "$s" --yaml | cmp -s - "$src/config/$s.yaml"; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1)); echo "FAIL config/$s.yaml is not the code's defaults (scripts/write-config.sh writes it)"
+  fi
+done
+printf 'kinematics:\n  ik: {max_attempts: 7}\n' >"$tmp/ik.yaml"
+expect config-override 0 'kinematics.ik.max_attempts = 7 .*\(default 500\)' -- "$ara" config print kinematics --config "$tmp/ik.yaml"
+printf 'kinematics:\n  ik: {max_attempts: many}\n' >"$tmp/ik_bad.yaml"
+expect config-bad-type 2 "ik_bad.yaml:2:.*kinematics.ik.max_attempts: expected a number" -- "$ara" config print --config "$tmp/ik_bad.yaml"
+printf 'kinematics:\n  ik: {max_attempts: -3}\n' >"$tmp/ik_neg.yaml"
+expect config-invalid 2 "max_attempts" -- "$ara" ik --target $ex --config "$tmp/ik_neg.yaml"
+expect config-no-section 2 "no section 'foo'" -- "$ara" config print foo
+for verb in world render perceive localize "control track" "control magnet" fk ik plan-jump sim "bench render" "bench perception" \
+  "bench ik" "bench jump" "bench sim" "eval perception" "config print" mission train segment defect-map make-seg-data eval-seg "bench segment"; do
+  # shellcheck disable=SC2086
+  if "$ara" $verb --help 2>&1 | grep -q -- "--config FILE"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL ara $verb has no --config"; fi
+done
 
 # ara fk / ik: a pose from FK is solved back; bad targets are refused.
 pose="-0.15470731589246356 -0.12249845916984514 0.6705426906980586 -0.7778572772561528 -0.2899242910410039 -0.5505785183760715 0.08800714054453694"
@@ -106,12 +134,12 @@ expect localize-bad-map 2 "missing required key 'pose'" -- "$ara" localize "$tmp
 # ara sim: the MuJoCo robot. Parked on the wall slab it holds; released it falls; the drive fits the
 # floor slab (1.2 m: 0.58 m of room); bad faults and scenarios are errors that name them.
 "$ara" --json sim --world "$src/worlds/two_slabs.yaml" --scenario park-wall --duration 2 >"$tmp/park.json" 2>/dev/null
-expect_jq sim-park '.outcome == "held" and .fell == false and (.max_displacement_mm | all(. < 1)) and .sim_time_s > 2.9
+expect_jq sim-park '.status == "held" and .fell == false and (.max_displacement_mm | all(. < 1)) and .sim_time_s > 2.9
   and .realtime_factor > 0 and (.events | length >= 1)' "$tmp/park.json"
 "$ara" --json sim --world "$src/worlds/two_slabs.yaml" --scenario park-wall --duration 2 --switch-at 0.2 >"$tmp/release.json" 2>/dev/null
-expect_jq sim-release '.outcome == "fell" and .fell and .fall.time_s > 1.2 and .fall.time_s < 1.7 and (.fall.cause | length > 0)' "$tmp/release.json"
+expect_jq sim-release '.status == "fell" and .fell and .fall.time_s > 1.2 and .fall.time_s < 1.7 and (.fall.cause | length > 0)' "$tmp/release.json"
 "$ara" --json sim --world "$src/worlds/two_slabs.yaml" --scenario drive >"$tmp/drive.json" 2>/dev/null
-expect_jq sim-drive '.outcome == "completed" and (.drive.commanded_m - 0.58 | fabs) < 0.01 and .drive.odometry_error_mm < 5' "$tmp/drive.json"
+expect_jq sim-drive '.status == "completed" and (.drive.commanded_m - 0.58 | fabs) < 0.01 and .drive.odometry_error_mm < 5' "$tmp/drive.json"
 # ara mission: the executive on the MuJoCo robot completes the two slabs (floor, jump, wall) without
 # falling; the report names both members and the pictures and the video are written.
 "$ara" --json mission --world "$src/worlds/two_slabs.yaml" --out "$tmp/mission" --threads 1 >"$tmp/mission.json" 2>/dev/null

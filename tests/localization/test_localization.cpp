@@ -47,7 +47,8 @@ TEST(Localization, FromTheRobotsViewOfTheTwoSlabs) {
   Eigen::Isometry3d upside_down = T_base_camera;
   upside_down.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix() * T_base_camera.linear();
   const auto wrong = localization::localize(frame.rgb, camera.model().intrinsics, map_of(w), upside_down);
-  EXPECT_EQ(wrong.status, localization::LocalizationStatus::no_marker);
+  EXPECT_EQ(wrong.status, localization::LocalizationStatus::no_usable_marker);
+  EXPECT_FALSE(static_cast<bool>(wrong));
   EXPECT_NE(wrong.reason.find("normal"), std::string::npos) << wrong.reason;
 }
 
@@ -154,7 +155,7 @@ TEST(Localization, AnOccludedMarkerGivesNoPoseOrAGoodOne) {
     std::cout << k.name << ": " << 100 * covered << " % of the marker hidden: " << localization::to_string(loc.status) << " "
               << (loc.status == localization::LocalizationStatus::ok ? std::to_string(1000 * error_of(loc).first) + " mm off" : loc.reason) << "\n";
     if (k.min_covered == 1.0) {
-      EXPECT_EQ(loc.status, localization::LocalizationStatus::no_marker);
+      EXPECT_NE(loc.status, localization::LocalizationStatus::ok);
       EXPECT_EQ(std::count_if(loc.markers.begin(), loc.markers.end(), [](const auto& m) { return m.used; }), 0);
     } else if (loc.status == localization::LocalizationStatus::ok) {
       EXPECT_LT(error_of(loc).first, bound_m);

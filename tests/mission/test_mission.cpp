@@ -243,7 +243,7 @@ TEST(Mission, DetectedFaultsEndInASafeHold) {
   for (const auto& [fault, at] : std::vector<std::pair<std::string, double>>{{"sensor_stuck:a:left@3", 3.0}, {"sensor_stuck:b:right@5", 5.0}}) {
     bench::MissionRunOptions o;
     o.faults = {sim::parse_fault(fault)};
-    o.max_sim_time_s = 120;
+    o.mission.max_sim_time_s = 120;
     const bench::MissionRun r = bench::run_mission(slabs(), robot(), facts(), nullptr, o);
     const nlohmann::json& j = r.report;
     EXPECT_FALSE(j["fell"].get<bool>()) << fault << ": " << j["reason"];

@@ -1,5 +1,6 @@
 // Tests of the paper's Algorithm 1 (boundary) and Algorithm 2 (area check) against synthetic plates
 // whose outline, holes and true answer are known by construction.
+#include "ara/core/error.hpp"
 #include "ara/perception/paper_area.hpp"
 
 #include <algorithm>
@@ -474,14 +475,14 @@ TEST(PaperBoundary, BadInput) {
     try {
       estimate_boundary(clean, BoundaryParams{bad});
       ADD_FAILURE() << "no throw for slicing " << bad;
-    } catch (const std::invalid_argument& e) {
+    } catch (const core::ParameterError& e) {
       EXPECT_NE(std::string(e.what()).find("BoundaryParams.slicing must be finite and > 0, got"), std::string::npos)
           << e.what();
     }
   }
   try {
     BoundaryParams{-0.5}.validate();
-  } catch (const std::invalid_argument& e) {
+  } catch (const core::ParameterError& e) {
     EXPECT_STREQ(e.what(), "BoundaryParams.slicing must be finite and > 0, got -0.5");
   }
 }
@@ -684,7 +685,7 @@ TEST(PaperArea, BadInput) {
     try {
       check_area(s.boundary, s.centroid, s.normal, p);
       ADD_FAILURE() << "no throw for " << message;
-    } catch (const std::invalid_argument& e) {
+    } catch (const core::ParameterError& e) {
       EXPECT_EQ(std::string(e.what()), message);
     }
   };

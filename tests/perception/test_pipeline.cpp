@@ -232,6 +232,9 @@ TEST(Switching, BadCloudsGiveNoneWithAReason) {
   SwitchingPerception perception{SwitchingParams{}};
   const Decision& empty = perception.perceive(core::Cloud{}, kMount);
   EXPECT_EQ(empty.mode, Mode::none);
+  EXPECT_EQ(empty.status, DecisionStatus::no_points);
+  EXPECT_FALSE(static_cast<bool>(empty));
+  EXPECT_NE(empty.reason.find("empty cloud"), std::string::npos);
   ASSERT_FALSE(empty.reasons.empty());
   EXPECT_NE(empty.reasons.front().find("empty cloud"), std::string::npos);
   core::Cloud nan;
@@ -310,4 +313,110 @@ TEST(Switching, NoHeapGrowthOverRepeatedFrames) {
   for (int i = 0; i < 60; ++i) perception.perceive(i % 2 ? a : b, kMount);
   const std::size_t after = mallinfo2().uordblks;
   EXPECT_LE(after, before + 4096) << "heap in use grew from " << before << " to " << after << " bytes";
+}
+
+// The stages of perceive(), each alone on a case whose answer is known by construction.
+namespace {
+// The surfaces of a cloud (camera frame), as perceive() finds them.
+std::vector<Surface> surfaces_of(const core::Cloud& cloud, const SwitchingParams& p) {
+  VoxelGrid voxels;
+  Points filtered;
+  voxels.filter(cloud, p.preprocess, filtered);
+  PlaneDetector planes;
+  std::vector<Surface> surfaces;
+  planes.detect(filtered, p.planes, surfaces);
+  return surfaces;
+}
+}  // namespace
+
+TEST(SwitchingStages, ReportsPutEachSurfaceInTheBaseFrameWithEq3And4) {
+  const SwitchingParams p;
+  const double near = view_near_limit(p.camera, kMount, p.preprocess, p.base_height, p.footing.width / 2);
+  for (const double z : {0.0, -0.07, 0.05}) {
+    SCOPED_TRACE(z);
+    const auto surfaces = surfaces_of(floor_cloud(kMount, z, 5.0), p);
+    ASSERT_EQ(surfaces.size(), 1u);
+    const auto reports = report_surfaces(surfaces, kMount, p, near);
+    ASSERT_EQ(reports.size(), 1u);
+    EXPECT_NEAR(reports[0].height_m, z, 2e-3);  // the floor is at z by construction
+    EXPECT_NEAR(reports[0].normal.z(), 1.0, 1e-4);
+    EXPECT_TRUE(reports[0].level);
+    EXPECT_EQ(reports[0].at_base_height, z == 0.0);  // 5 and 7 cm are beyond the 1 cm tolerance
+  }
+  // The floor in view starts at the view's near limit, so it reaches the robot; with the near limit
+  // taken 0.1 m nearer (beyond continuation_tolerance) it does not.
+  const auto far = surfaces_of(floor_cloud(kMount, 0.0, 5.0), p);
+  EXPECT_TRUE(report_surfaces(far, kMount, p, near)[0].reaches_robot);
+  EXPECT_FALSE(report_surfaces(far, kMount, p, near - 0.1)[0].reaches_robot);
+}
+
+TEST(SwitchingStages, FootingRanksEveryPlacementAndCountsThemPerSurface) {
+  SwitchingParams p;
+  const auto surfaces = surfaces_of(floor_cloud(kMount, 0.0, 5.0), p);
+  std::vector<SurfaceReport> reports(surfaces.size());
+  FootingFinder finder;
+  std::vector<Footprint> ranked;
+  const Eigen::Vector3d robot = kMount.inverse().translation();
+  find_footing(surfaces, p.footing, robot, finder, ranked, reports);
+  ASSERT_FALSE(ranked.empty());
+  EXPECT_EQ(reports[0].footprints, static_cast<int>(ranked.size()));
+  for (std::size_t i = 1; i < ranked.size(); ++i) {
+    const double a = std::min(ranked[i - 1].margin_m, p.footing.margin_saturation), b = std::min(ranked[i].margin_m, p.footing.margin_saturation);
+    EXPECT_GE(a, b);
+  }
+  // A footprint wider than the floor in view fits nowhere.
+  p.set_footprint(0.28, 2.0);
+  find_footing(surfaces, p.footing, robot, finder, ranked, reports);
+  EXPECT_TRUE(ranked.empty());
+  EXPECT_EQ(reports[0].footprints, 0);
+}
+
+TEST(SwitchingStages, PaperChecksFollowEq1To4OnTheLargestPlane) {
+  const SwitchingParams p;
+  const double near = view_near_limit(p.camera, kMount, p.preprocess, p.base_height, p.footing.width / 2);
+  EXPECT_FALSE(paper_checks({}, {}, kMount, p).plane_available);
+  const auto level = surfaces_of(floor_cloud(kMount, 0.0, 5.0), p);
+  const PaperResult on = paper_checks(level, report_surfaces(level, kMount, p, near), kMount, p);
+  EXPECT_TRUE(on.plane_available && on.area_available && on.height_available && on.switch_on);
+  const auto low = surfaces_of(floor_cloud(kMount, -0.07, 5.0), p);
+  const PaperResult off = paper_checks(low, report_surfaces(low, kMount, p, near), kMount, p);
+  EXPECT_TRUE(off.plane_available && off.area_available);
+  EXPECT_FALSE(off.height_available || off.switch_on);  // Eq. 4: 7 cm lower is not "equal"
+}
+
+TEST(SwitchingStages, TheDecisionNamesItsOutcome) {
+  // Hand-made reports: the decision alone, no cloud.
+  Footprint f;
+  f.surface = 0;
+  f.margin_m = 0.05;
+  SurfaceReport standing;
+  standing.at_base_height = standing.level = standing.reaches_robot = true;
+  standing.inliers = 1000;
+  SurfaceReport lower = standing;
+  lower.at_base_height = false;
+
+  Decision d;
+  d.surfaces = {standing};
+  decide({f}, kMount, d);
+  EXPECT_EQ(d.status, DecisionStatus::mobile);
+  EXPECT_TRUE(d.surfaces[0].standing && d.target && d.switch_on);
+
+  d = Decision{};
+  d.surfaces = {lower};
+  decide({f}, kMount, d);
+  EXPECT_EQ(d.status, DecisionStatus::inchworm);
+  EXPECT_EQ(d.mode, Mode::inchworm);
+  ASSERT_TRUE(d.target);
+  EXPECT_TRUE(d.target->pose.isApprox(kMount * f.pose));
+
+  d = Decision{};
+  d.surfaces = {standing};
+  decide({}, kMount, d);  // the standing surface, but no placement anywhere
+  EXPECT_EQ(d.status, DecisionStatus::no_landing);
+  EXPECT_FALSE(static_cast<bool>(d));
+
+  d = Decision{};
+  decide({}, kMount, d);
+  EXPECT_EQ(d.status, DecisionStatus::no_surface);
+  EXPECT_STREQ(to_string(d.status), "no_surface");
 }

@@ -86,7 +86,7 @@ TEST(Simulation, TheModelWeighsWhatTheFactsSay) {
 
 TEST(ParkWall, BothArraysUntouchedHoldFor60Seconds) {
   const sim::ScenarioResult r = run(sim::Scenario::park_wall);
-  EXPECT_EQ(r.outcome, "held") << r.reason;
+  EXPECT_EQ(r.status, sim::ScenarioStatus::held) << r.reason;
   EXPECT_FALSE(r.fall.fell) << r.fall.cause;
   EXPECT_LT(r.max_displacement_mm[0], 1.0);
   EXPECT_LT(r.max_displacement_mm[1], 1.0);
@@ -103,7 +103,7 @@ TEST(ParkWall, ReleasedArraysFallWithinHalfASecond) {
 
 TEST(Cantilever, OneTouchedFootHoldsTheRobot) {
   const sim::ScenarioResult r = run(sim::Scenario::cantilever);
-  EXPECT_EQ(r.outcome, "held") << r.reason;
+  EXPECT_EQ(r.status, sim::ScenarioStatus::held) << r.reason;
   EXPECT_LT(r.max_displacement_mm[0], 1.0);
   EXPECT_LT(r.max_displacement_mm[1], 2.0);  // foot B hangs on the arm's servos
 }
@@ -111,7 +111,7 @@ TEST(Cantilever, OneTouchedFootHoldsTheRobot) {
 TEST(Cantilever, SetToUntouchedItFalls) {
   const sim::ScenarioResult r = run(sim::Scenario::cantilever, 1.0, 5.0);
   EXPECT_TRUE(r.fall.fell);
-  EXPECT_EQ(r.outcome, "fell");
+  EXPECT_EQ(r.status, sim::ScenarioStatus::fell);
   EXPECT_GT(r.fall.time_s, 2.0);
 }
 
@@ -119,7 +119,7 @@ TEST(Drive, EncoderOdometryMatchesTheTravelWithinTheSlip) {
   world::World floor;
   floor.members.push_back(world::plate("floor", Eigen::Isometry3d::Identity(), 2.0, 0.6, 0.012));
   const sim::ScenarioResult r = run(sim::Scenario::drive, -1, 0, floor);
-  EXPECT_EQ(r.outcome, "completed") << r.reason;
+  EXPECT_EQ(r.status, sim::ScenarioStatus::completed) << r.reason;
   EXPECT_NEAR(r.commanded_m, 1.0, 1e-9);
   EXPECT_NEAR(r.travelled_m, 1.0, 0.03);
   EXPECT_LT(r.odometry_error_mm, 10.0);  // 1 % of the travel
@@ -127,7 +127,7 @@ TEST(Drive, EncoderOdometryMatchesTheTravelWithinTheSlip) {
 
 TEST(Jump, ThroughTheHalItTracksThePlanAndLandsWhereFkSays) {
   const sim::ScenarioResult r = run(sim::Scenario::jump);
-  ASSERT_EQ(r.outcome, "completed") << r.reason;
+  ASSERT_EQ(r.status, sim::ScenarioStatus::completed) << r.reason;
   EXPECT_LT(r.tracking_max_rad, 0.02);
   EXPECT_GE(r.landing_error_mm, 0);
   EXPECT_LT(r.landing_error_mm, 5.0);
@@ -142,7 +142,7 @@ TEST(Faults, AStuckSensorIsReportedAndTheRobotHolds) {
   o.duration_s = 3.0;
   o.faults = {sim::parse_fault("sensor_stuck:a:left@0.5")};
   const sim::ScenarioResult r = sim::run_scenario(two_slabs(), robot(), facts(), o);
-  EXPECT_EQ(r.outcome, "faulted") << r.reason;
+  EXPECT_EQ(r.status, sim::ScenarioStatus::faulted) << r.reason;
   EXPECT_FALSE(r.fall.fell);
   EXPECT_NE(r.reason.find("sensor_stuck"), std::string::npos) << r.reason;
   EXPECT_LT(r.max_displacement_mm[0], 1.0);
@@ -191,7 +191,7 @@ TEST(Faults, ALaggingJointShowsAsTrackingError) {
   o.scenario = sim::Scenario::jump;
   o.faults = {sim::parse_fault("joint_lag:j2:0.4")};
   const sim::ScenarioResult r = sim::run_scenario(two_slabs(), robot(), facts(), o);
-  EXPECT_GT(r.tracking_max_rad, 0.05) << r.outcome << " " << r.reason;
+  EXPECT_GT(r.tracking_max_rad, 0.05) << sim::to_string(r.status) << " " << r.reason;
 }
 
 TEST(Sensors, TheHalReadsTheSimulatedRobot) {

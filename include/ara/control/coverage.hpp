@@ -5,17 +5,28 @@
 #include <Eigen/Core>
 
 #include "ara/core/polygon.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::control {
 
 struct CoverageParams {
-  double camera_footprint = 0.12;  // m, width of the strip the camera images across a lane
-  double overlap = 0.2;            // fraction of the footprint shared by neighbouring lanes, [0, 1)
-  double margin = 0.17;            // m, from the path to every edge and hole, so that both feet stay on steel
-                                   // (half the foot's 0.24 m width plus a 5 cm safety margin)
-  double angle = 0.0;              // rad, lane direction in the region's frame
-  double step = 0.005;             // m, spacing of the points along a lane
-  double min_lane = 0.02;          // m, shorter pieces are dropped
+  double camera_footprint = 0.12;
+  double overlap = 0.2;
+  double margin = 0.17;
+  double angle = 0.0;
+  double step = 0.005;
+  double min_lane = 0.02;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, camera_footprint, "m", "width of the strip the camera images across a lane");
+    ARA_PARAM(v, overlap, "", "fraction of the footprint shared by neighbouring lanes, [0, 1)");
+    ARA_PARAM(v, margin, "m", "from the path to every edge and hole, so that both feet stay on steel (half the foot's 0.24 m width plus a 5 cm safety margin)");
+    ARA_PARAM(v, angle, "rad", "lane direction in the region's frame");
+    ARA_PARAM(v, step, "m", "spacing of the points along a lane");
+    ARA_PARAM(v, min_lane, "m", "shorter pieces are dropped");
+  }
+
   /// Throws ParameterError naming the field.
   void validate() const;
   double spacing() const { return camera_footprint * (1.0 - overlap); }

@@ -6,6 +6,7 @@
 #include <array>
 
 #include "ara/control/pid.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::control {
 
@@ -40,35 +41,62 @@ struct MagnetCommand {
 
 /// The controller's choices. Both PIDs work on gaps in millimetres and output PWM counts.
 struct MagnetControlParams {
-  double period_s = 1.0e-3;               // s, update() is called at this rate
-  double untouched_gap_m = 1.0e-3;        // m, the untouched-mode gap
-  double released_gap_m = 6.0e-3;         // m, where a released array is lifted to (config/robot.yaml magnets)
-  double pwm_limit = 255.0;               // PWM counts, limit of each side's command
-  // One per side on its own gap: kp PWM/mm, ki PWM/(mm s). (The public firmware: 40, 10, 0, one sensor.)
+  double period_s = 1.0e-3;
+  double untouched_gap_m = 1.0e-3;
+  double released_gap_m = 6.0e-3;  // m, where a released array is lifted to: config/robot.yaml magnets (not in visit())
+  double pwm_limit = 255.0;
   PidGains side_pid{.kp = 300.0, .ki = 600.0, .output_min = -255.0, .output_max = 255.0};
-  // Levelling, on g_left - g_right (mm, set point 0): its output is added left and subtracted right.
-  // Stiffer than the per-side loops: the tilt must stay within 0.1 mm, the heave rides on the feedforward.
   PidGains level_pid{.kp = 1500.0, .ki = 3000.0, .output_min = -150.0, .output_max = 150.0};
-  double rate_feedforward = 18.0;         // PWM per mm/s of set-point ramp, added to both sides (no-load: 20)
-  double lift_rate_m_per_s = 6.0e-3;      // m/s, set-point ramp away from the steel
-  double lower_rate_m_per_s = 8.0e-3;     // m/s, set-point ramp towards the steel
-  double filter_alpha = 0.3;              // weight of a new reading in the gap filter (1: none)
-  double settle_band_m = 0.05e-3;         // m, untouched once both filtered gaps are this close to the set point
-  int settle_samples = 20;                // samples in the band before reporting untouched
-  double contact_zone_m = 0.05e-3;        // m, a side whose filtered gap is below this presses into contact
-  double contact_tolerance_m = 0.03e-3;   // m, both filtered gaps below this ...
-  int contact_confirm_samples = 10;       // ... for this many samples, while pressing: touched
-  double press_pwm = 80.0;                // PWM counts, downward drive of a side in the contact zone
-  double hold_pwm = 20.0;                 // PWM counts, downward command holding contact
-  double valid_min_m = -0.2e-3;           // m, readings below this (or NaN) are out of range
-  double valid_max_m = 10.0e-3;           // m, readings above this are out of range
-  int out_of_range_samples = 3;           // consecutive invalid readings: sensor_out_of_range
-  int stuck_samples = 20;                 // identical readings in a row: sensor_stuck (the noise makes a live sensor change)
-  double disagree_tolerance_m = 0.3e-3;   // m, |left - right| beyond this ...
-  int disagree_samples = 3;               // ... this many samples in a row: sensor_disagree
-  double stall_pwm = 180.0;               // PWM counts, a command at least this large ...
-  int stall_samples = 20;                 // ... for this many samples (<= 100) ...
-  double stall_motion_m = 0.06e-3;        // m, ... that moved the gap (mean of 8 readings) less than this: motor_stalled
+  double rate_feedforward = 18.0;
+  double lift_rate_m_per_s = 6.0e-3;
+  double lower_rate_m_per_s = 8.0e-3;
+  double filter_alpha = 0.3;
+  double settle_band_m = 0.05e-3;
+  int settle_samples = 20;
+  double contact_zone_m = 0.05e-3;
+  double contact_tolerance_m = 0.03e-3;
+  int contact_confirm_samples = 10;
+  double press_pwm = 80.0;
+  double hold_pwm = 20.0;
+  double valid_min_m = -0.2e-3;
+  double valid_max_m = 10.0e-3;
+  int out_of_range_samples = 3;
+  int stuck_samples = 20;
+  double disagree_tolerance_m = 0.3e-3;
+  int disagree_samples = 3;
+  double stall_pwm = 180.0;
+  int stall_samples = 20;
+  double stall_motion_m = 0.06e-3;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, period_s, "s", "update() is called at this rate");
+    ARA_PARAM(v, untouched_gap_m, "m", "the untouched-mode gap");
+    ARA_PARAM(v, pwm_limit, "PWM counts", "limit of each side's command");
+    ARA_PARAM(v, side_pid, "", "One per side on its own gap: kp PWM/mm, ki PWM/(mm s). (The public firmware: 40, 10, 0, one sensor.)");
+    ARA_PARAM(v, level_pid, "", "Levelling, on g_left - g_right (mm, set point 0): its output is added left and subtracted right. Stiffer than the per-side loops: the tilt must stay within 0.1 mm, the heave rides on the feedforward.");
+    ARA_PARAM(v, rate_feedforward, "PWM s/mm", "PWM per mm/s of set-point ramp, added to both sides (no-load: 20)");
+    ARA_PARAM(v, lift_rate_m_per_s, "m/s", "set-point ramp away from the steel");
+    ARA_PARAM(v, lower_rate_m_per_s, "m/s", "set-point ramp towards the steel");
+    ARA_PARAM(v, filter_alpha, "", "weight of a new reading in the gap filter (1: none)");
+    ARA_PARAM(v, settle_band_m, "m", "untouched once both filtered gaps are this close to the set point");
+    ARA_PARAM(v, settle_samples, "", "samples in the band before reporting untouched");
+    ARA_PARAM(v, contact_zone_m, "m", "a side whose filtered gap is below this presses into contact");
+    ARA_PARAM(v, contact_tolerance_m, "m", "both filtered gaps below this ...");
+    ARA_PARAM(v, contact_confirm_samples, "", "... for this many samples, while pressing: touched");
+    ARA_PARAM(v, press_pwm, "PWM counts", "downward drive of a side in the contact zone");
+    ARA_PARAM(v, hold_pwm, "PWM counts", "downward command holding contact");
+    ARA_PARAM(v, valid_min_m, "m", "readings below this (or NaN) are out of range");
+    ARA_PARAM(v, valid_max_m, "m", "readings above this are out of range");
+    ARA_PARAM(v, out_of_range_samples, "", "consecutive invalid readings: sensor_out_of_range");
+    ARA_PARAM(v, stuck_samples, "", "identical readings in a row: sensor_stuck (the noise makes a live sensor change)");
+    ARA_PARAM(v, disagree_tolerance_m, "m", "|left - right| beyond this ...");
+    ARA_PARAM(v, disagree_samples, "", "... this many samples in a row: sensor_disagree");
+    ARA_PARAM(v, stall_pwm, "PWM counts", "a command at least this large ...");
+    ARA_PARAM(v, stall_samples, "", "... for this many samples (<= 100) ...");
+    ARA_PARAM(v, stall_motion_m, "m", "... that moved the gap (mean of 8 readings) less than this: motor_stalled");
+  }
+
   /// Throws ParameterError naming the field and its value.
   void validate() const;
 };

@@ -10,6 +10,7 @@
 #include "ara/control/path.hpp"
 #include "ara/core/robot_facts.hpp"
 #include "ara/control/pid.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::control {
 
@@ -23,15 +24,26 @@ inline double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a))
 
 /// Our choices for the wheels (stated here, the paper leaves them out).
 struct DriveParams {
+  // The wheels' facts: set_wheels() from config/robot.yaml, so not in visit().
   double wheel_radius = 0.025;    // m
   double track = 0.23;            // m, between the left and right wheels (the foot is 0.21 m wide)
   double max_wheel_speed = 0.15;  // m/s at the rim
-  double motor_tau = 0.04;        // s, first-order lag from commanded to actual wheel speed
   int encoder_ticks = 4096;       // per wheel revolution
-  double slip_mean = 0.003;       // fraction of the wheel's travel lost to slip (each wheel, on steel with magnets)
-  double slip_sigma = 0.003;      // its per-step variation
-  double gyro_noise = 0.002;      // rad/s, white, per sample
-  double gyro_bias = 0.003;       // rad/s, constant (unknown to the estimator)
+  double motor_tau = 0.04;
+  double slip_mean = 0.003;
+  double slip_sigma = 0.003;
+  double gyro_noise = 0.002;
+  double gyro_bias = 0.003;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, motor_tau, "s", "first-order lag from commanded to actual wheel speed");
+    ARA_PARAM(v, slip_mean, "", "fraction of the wheel's travel lost to slip (each wheel, on steel with magnets)");
+    ARA_PARAM(v, slip_sigma, "", "its per-step variation");
+    ARA_PARAM(v, gyro_noise, "rad/s", "white, per sample");
+    ARA_PARAM(v, gyro_bias, "rad/s", "constant (unknown to the estimator)");
+  }
+
   void validate() const;
   /// The wheels' facts of config/robot.yaml (radius, track, speed limit, encoder); validates.
   void set_wheels(const core::WheelFacts& wheels);
@@ -76,15 +88,29 @@ const char* to_string(Tracker t);
 Tracker tracker_from_string(const std::string& name);  // throws InputError
 
 struct TrackingParams {
-  double speed = 0.05;          // m/s, v_r
-  double rate_hz = 100.0;       // control rate
-  double lookahead = 0.03;      // m, mixed PID: the heading loop aims at the path point this far ahead
-  PidGains distance_pid{1.5, 0.2, 0.0, -0.1, 0.1, 0.0, 1.0};   // mixed PID loop 1: along-track error (m) -> m/s
-  PidGains heading_pid{6.0, 0.5, 0.3, -2.0, 2.0, 0.05, 1.0};   // loop 2: heading error (rad) -> rad/s
-  double k_x = 2.0;             // 1/s, Kanayama
-  double k_y = 1600.0;          // 1/m^2 (omega_n = v_r sqrt(k_y) = 2 rad/s)
-  double k_theta = 80.0;        // 1/m (damping 1)
+  double speed = 0.05;
+  double rate_hz = 100.0;
+  double lookahead = 0.03;
+  PidGains distance_pid{.kp = 1.5, .ki = 0.2, .output_min = -0.1, .output_max = 0.1};
+  PidGains heading_pid{.kp = 6.0, .ki = 0.5, .kd = 0.3, .output_min = -2.0, .output_max = 2.0, .derivative_tau = 0.05};
+  double k_x = 2.0;
+  double k_y = 1600.0;
+  double k_theta = 80.0;
   double timeout_s = 120.0;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, speed, "m/s", "v_r");
+    ARA_PARAM(v, rate_hz, "Hz", "control rate");
+    ARA_PARAM(v, lookahead, "m", "mixed PID: the heading loop aims at the path point this far ahead");
+    ARA_PARAM(v, distance_pid, "", "mixed PID loop 1: along-track error (m) -> m/s");
+    ARA_PARAM(v, heading_pid, "", "loop 2: heading error (rad) -> rad/s");
+    ARA_PARAM(v, k_x, "1/s", "Kanayama");
+    ARA_PARAM(v, k_y, "1/m^2", "(omega_n = v_r sqrt(k_y) = 2 rad/s)");
+    ARA_PARAM(v, k_theta, "1/m", "damping 1");
+    ARA_PARAM(v, timeout_s, "s", "");
+  }
+
   void validate() const;
 };
 

@@ -1,17 +1,30 @@
 #pragma once
 // A PID controller for control loops: no allocation and no exceptions inside update().
 #include <limits>
+#include "ara/core/params.hpp"
 
 namespace ara::control {
 
 struct PidGains {
-  double kp = 0.0;                 // output per unit error
-  double ki = 0.0;                 // output per unit error and second
-  double kd = 0.0;                 // output per unit error rate (on the measurement)
+  double kp = 0.0;
+  double ki = 0.0;
+  double kd = 0.0;
   double output_min = -std::numeric_limits<double>::infinity();
   double output_max = std::numeric_limits<double>::infinity();
-  double derivative_tau = 0.0;     // s, time constant of the derivative's first-order low-pass (0: none)
-  double setpoint_weight = 1.0;    // b in P = kp (b r - y): below 1 softens set-point steps
+  double derivative_tau = 0.0;
+  double setpoint_weight = 1.0;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, kp, "", "output per unit error");
+    ARA_PARAM(v, ki, "", "output per unit error and second");
+    ARA_PARAM(v, kd, "", "output per unit error rate (on the measurement)");
+    ARA_PARAM(v, output_min, "", "");
+    ARA_PARAM(v, output_max, "", "");
+    ARA_PARAM(v, derivative_tau, "s", "time constant of the derivative's first-order low-pass (0: none)");
+    ARA_PARAM(v, setpoint_weight, "", "b in P = kp (b r - y): below 1 softens set-point steps");
+  }
+
   /// Throws ParameterError naming the field: gains and tau finite and >= 0, weight in [0, 1],
   /// output_min < output_max (not NaN).
   void validate() const;

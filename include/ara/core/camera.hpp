@@ -1,17 +1,28 @@
 #pragma once
 // Pinhole camera intrinsics of the optical frame (z forward, x right, y down).
 #include <Eigen/Core>
+#include "ara/core/params.hpp"
 
 namespace ara::core {
 
 /// Defaults: ASUS Xtion Pro Live depth camera at 640 x 480.
 struct CameraIntrinsics {
-  int width = 640;    // px
-  int height = 480;   // px
-  double fx = 570.3;  // px
-  double fy = 570.3;  // px
-  double cx = 319.5;  // px
-  double cy = 239.5;  // px
+  int width = 640;
+  int height = 480;
+  double fx = 570.3;
+  double fy = 570.3;
+  double cx = 319.5;
+  double cy = 239.5;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, width, "px", "");
+    ARA_PARAM(v, height, "px", "");
+    ARA_PARAM(v, fx, "px", "");
+    ARA_PARAM(v, fy, "px", "");
+    ARA_PARAM(v, cx, "px", "");
+    ARA_PARAM(v, cy, "px", "");
+  }
 
   /// Throws ParameterError naming the field: sizes in [1, 16384], focal lengths > 0, finite centre.
   void validate() const;

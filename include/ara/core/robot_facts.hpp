@@ -2,36 +2,65 @@
 // The robot's facts that the paper leaves out (config/robot.yaml): one struct, read once, used by
 // perception (the footprint), planning (the footprint, the camera), control (the wheels) and the
 // simulation (everything, masses included). SI units.
+#include <array>
 #include <string>
 
 #include <Eigen/Geometry>
+#include "ara/core/params.hpp"
 
 namespace ara::core {
 
 class YamlMap;
 
 struct WheelFacts {
-  double radius = 0.025;      // m
-  double track = 0.23;        // m, between a foot's left and right wheels
-  double max_speed = 0.15;    // m/s at the rim
-  int encoder_ticks = 4096;   // per wheel revolution
-  double stall_torque = 2.0;  // N m, the geared motor's limit at the wheel
-  double friction = 0.7;      // Coulomb coefficient of the wheel's tread on steel
+  double radius = 0.025;
+  double track = 0.23;
+  double max_speed = 0.15;
+  int encoder_ticks = 4096;
+  double stall_torque = 2.0;
+  double friction = 0.7;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, radius, "m", "");
+    ARA_PARAM(v, track, "m", "between a foot's left and right wheels");
+    ARA_PARAM(v, max_speed, "m/s", "at the rim");
+    ARA_PARAM(v, encoder_ticks, "", "per wheel revolution");
+    ARA_PARAM(v, stall_torque, "N m", "the geared motor's limit at the wheel");
+    ARA_PARAM(v, friction, "", "Coulomb coefficient of the wheel's tread on steel");
+  }
 };
 
 struct MagnetFacts {
-  double length = 0.16;             // m, the array's face along the foot's x
-  double width = 0.16;              // m, along the foot's y
-  double force_contact_n = 200.0;   // N, attraction of one half of the array at 0 gap (F0)
-  double gap_scale_m = 1.0e-3;      // m, g0 of F(g) = F0 / (1 + g / g0)^2
-  double released_gap_m = 6.0e-3;   // m, where a released array is held (F = F0 / 49)
-  double friction = 0.45;           // Coulomb coefficient of the array's face (steel on steel, dry)
+  double length = 0.16;
+  double width = 0.16;
+  double force_contact_n = 200.0;
+  double gap_scale_m = 1.0e-3;
+  double released_gap_m = 6.0e-3;
+  double friction = 0.45;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, length, "m", "the array's face along the foot's x");
+    ARA_PARAM(v, width, "m", "along the foot's y");
+    ARA_PARAM(v, force_contact_n, "N", "attraction of one half of the array at 0 gap (F0)");
+    ARA_PARAM(v, gap_scale_m, "m", "g0 of F(g) = F0 / (1 + g / g0)^2");
+    ARA_PARAM(v, released_gap_m, "m", "where a released array is held (F = F0 / 49)");
+    ARA_PARAM(v, friction, "", "Coulomb coefficient of the array's face (steel on steel, dry)");
+  }
 };
 
 struct MassFacts {
-  double foot_kg = 1.8;    // each foot: body, wheels and their motors, the magnet array
-  double link_kg = 0.25;   // each of the six arm links with its joint motor
-  double camera_kg = 0.15; // the RGB-D camera and its mast, on foot A
+  double foot_kg = 1.8;
+  double link_kg = 0.25;
+  double camera_kg = 0.15;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, foot_kg, "kg", "each foot: body, wheels and their motors, the magnet array");
+    ARA_PARAM(v, link_kg, "kg", "each of the six arm links with its joint motor");
+    ARA_PARAM(v, camera_kg, "kg", "the RGB-D camera and its mast, on foot A");
+  }
 };
 
 struct RobotFacts {
@@ -42,6 +71,19 @@ struct RobotFacts {
   WheelFacts wheels;
   MagnetFacts magnets;
   MassFacts masses;
+
+  template <class V>
+  void visit(V& v) {
+    v("camera_mount", T_base_camera, "", "T_base_camera of the RGB-D camera's optical frame (z forward, x right, y down); base: on the standing foot's sole, z along the normal, x forward");
+    std::array<double, 2> foot_footprint{footprint_length, footprint_width};
+    ARA_PARAM(v, foot_footprint, "m", "length x width that steel must support for a landing");
+    footprint_length = foot_footprint[0];
+    footprint_width = foot_footprint[1];
+    ARA_PARAM(v, foot_body, "m", "the foot's body box (length, width, height)");
+    ARA_PARAM(v, wheels, "", "");
+    ARA_PARAM(v, magnets, "", "");
+    ARA_PARAM(v, masses, "", "");
+  }
 
   /// Total mass (kg).
   double total_mass_kg() const { return 2 * masses.foot_kg + 6 * masses.link_kg + masses.camera_kg; }

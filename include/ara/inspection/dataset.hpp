@@ -8,6 +8,7 @@
 
 #include "ara/core/image.hpp"
 #include "ara/inspection/segnet.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::inspection {
 
@@ -31,13 +32,25 @@ void write_mask_png(const std::string& path, const Mask& mask);
 core::RgbImage overlay(const core::RgbImage& image, const Mask& mask);
 
 struct AugmentParams {
-  int crop_width = 160;    // px, a random crop of this size (the whole image when it is smaller)
-  int crop_height = 128;   // px
-  bool flips = true;       // horizontal and vertical, each with probability 1/2
-  double gain = 0.3;       // brightness gain drawn from [1 - gain, 1 + gain]
-  double channel_gain = 0.08;  // independent per-channel gain (white balance) in [1 -, 1 +]
-  double gamma = 0.25;     // gamma drawn from [1 - gamma, 1 + gamma]
-  double noise = 4.0;      // sigma of additive Gaussian noise, grey levels
+  int crop_width = 160;
+  int crop_height = 128;
+  bool flips = true;
+  double gain = 0.3;
+  double channel_gain = 0.08;
+  double gamma = 0.25;
+  double noise = 4.0;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, crop_width, "px", "a random crop of this size (the whole image when it is smaller)");
+    ARA_PARAM(v, crop_height, "px", "");
+    ARA_PARAM(v, flips, "", "horizontal and vertical, each with probability 1/2");
+    ARA_PARAM(v, gain, "", "brightness gain drawn from [1 - gain, 1 + gain]");
+    ARA_PARAM(v, channel_gain, "", "independent per-channel gain (white balance) in [1 -, 1 +]");
+    ARA_PARAM(v, gamma, "", "gamma drawn from [1 - gamma, 1 + gamma]");
+    ARA_PARAM(v, noise, "", "sigma of additive Gaussian noise, grey levels");
+  }
+
   void validate() const;
 };
 

@@ -11,14 +11,22 @@
 #include <vector>
 
 #include "ara/core/image.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::inspection {
 
 struct SegNetConfig {
-  std::array<int, 5> widths{8, 16, 32, 32, 32};  // output channels of encoders 1..5; decoder k mirrors encoder 5-k
-  int kernel = 7;                                // convolution size of encoders and decoders (odd), paper: 7
-  bool skips = true;  // decoder k also sees encoder 6-k's features at its scale (concatenated); the
-                      // paper's text has none: without them IoU stays far below 0.8 (docs/inspection.md)
+  std::array<int, 5> widths{8, 16, 32, 32, 32};
+  int kernel = 7;
+  bool skips = true;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, widths, "", "output channels of encoders 1..5; decoder k mirrors encoder 5-k");
+    ARA_PARAM(v, kernel, "", "convolution size of encoders and decoders (odd), paper: 7");
+    ARA_PARAM(v, skips, "", "decoder k also sees encoder 6-k's features at its scale (concatenated); the paper's text has none: without them IoU stays far below 0.8 (docs/inspection.md)");
+  }
+
   /// Throws ParameterError naming the field: widths in [1, 512], kernel odd in [1, 11].
   void validate() const;
   bool operator==(const SegNetConfig&) const = default;

@@ -9,19 +9,32 @@
 
 #include "ara/inspection/dataset.hpp"
 #include "ara/inspection/segnet.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::inspection {
 
 struct TrainParams {
   int epochs = 40;
-  double learning_rate = 1e-4;   // Adam, as the paper
-  int batch = 8;                 // crops per step
-  SegNetConfig net;              // ignored when resuming (the checkpoint's network is used)
-  std::uint64_t seed = 1;        // weights, split, shuffling and augmentation
-  double validation_fraction = 0.15;  // share of the images held out for the per-epoch IoU (at least 1)
+  double learning_rate = 1e-4;
+  int batch = 8;
+  SegNetConfig net;
+  std::uint64_t seed = 1;
+  double validation_fraction = 0.15;
   AugmentParams augment;
   std::string checkpoint;        // written after every epoch when not empty
   std::string resume;            // a checkpoint to continue from (its epoch count, weights, optimiser, best)
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, epochs, "", "passes over the training images");
+    ARA_PARAM(v, learning_rate, "", "Adam, as the paper");
+    ARA_PARAM(v, batch, "", "crops per step");
+    ARA_PARAM(v, net, "", "ignored when resuming (the checkpoint's network is used)");
+    ARA_PARAM(v, seed, "", "weights, split, shuffling and augmentation");
+    ARA_PARAM(v, validation_fraction, "", "share of the images held out for the per-epoch IoU (at least 1)");
+    ARA_PARAM(v, augment, "", "");
+  }
+
   void validate() const;
 };
 

@@ -10,16 +10,28 @@
 #include <vector>
 
 #include "ara/kinematics/chain.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::kinematics {
 
 struct IkParams {
-  double tolerance = 1e-6;         // m and rad: an attempt converges below this
-  double accept_tolerance = 1e-5;  // m and rad: what counts as solved
-  int max_iterations = 80;         // per attempt
-  int max_attempts = 500;          // per solve: the descent from the seed, then seeded restarts; bounds the search
-  double timeout_ms = 1000.0;      // safety net only: a solve still running after this stops with status timeout
-  std::uint64_t seed = 1;          // restart seeds (each solve starts the sequence anew)
+  double tolerance = 1e-6;
+  double accept_tolerance = 1e-5;
+  int max_iterations = 80;
+  int max_attempts = 500;
+  double timeout_ms = 1000.0;
+  std::uint64_t seed = 1;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, tolerance, "m, rad", "an attempt converges below this");
+    ARA_PARAM(v, accept_tolerance, "m, rad", "what counts as solved");
+    ARA_PARAM(v, max_iterations, "", "per attempt");
+    ARA_PARAM(v, max_attempts, "", "per solve: the descent from the seed, then seeded restarts; bounds the search");
+    ARA_PARAM(v, timeout_ms, "ms", "safety net only: a solve still running after this stops with status timeout");
+    ARA_PARAM(v, seed, "", "restart seeds (each solve starts the sequence anew)");
+  }
+
   /// Throws ParameterError naming the field.
   void validate() const;
 };

@@ -9,6 +9,7 @@
 
 #include "ara/core/camera.hpp"
 #include "ara/core/image.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::localization {
 
@@ -31,11 +32,21 @@ MarkerMap load_marker_map(const std::string& path);
 MarkerMap parse_marker_map(const std::string& yaml, const std::string& source);
 
 struct LocalizerParams {
-  double border_margin_px = 4.0;     // a marker with a corner closer than this to the border is cut off: not used
-  double min_side_px = 16.0;         // smaller markers are too coarse to trust
-  double max_reprojection_px = 1.5;  // per marker, after PnP
-  double prior_tolerance_deg = 25.0; // the chosen pose's normal must be within this of the expected one
-  double max_base_height = 0.03;     // m: the base lies on the marker's surface; farther off, the pose is wrong
+  double border_margin_px = 4.0;
+  double min_side_px = 16.0;
+  double max_reprojection_px = 1.5;
+  double prior_tolerance_deg = 25.0;
+  double max_base_height = 0.03;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, border_margin_px, "px", "a marker with a corner closer than this to the border is cut off: not used");
+    ARA_PARAM(v, min_side_px, "px", "smaller markers are too coarse to trust");
+    ARA_PARAM(v, max_reprojection_px, "px", "per marker, after PnP");
+    ARA_PARAM(v, prior_tolerance_deg, "deg", "the chosen pose's normal must be within this of the expected one");
+    ARA_PARAM(v, max_base_height, "m", "the base lies on the marker's surface; farther off, the pose is wrong");
+  }
+
   void validate() const;
 };
 
@@ -48,7 +59,8 @@ struct MarkerObservation {
   std::string rejected;  // why not used
 };
 
-enum class LocalizationStatus { ok, no_marker };
+/// ok: a pose; no_marker: none detected; no_usable_marker: detected, each rejected (see the markers' `rejected`).
+enum class LocalizationStatus { ok, no_marker, no_usable_marker };
 const char* to_string(LocalizationStatus status);
 
 struct Localization {
@@ -57,6 +69,7 @@ struct Localization {
   std::vector<MarkerObservation> markers;
   double reprojection_px = 0.0;  // over all corners used (joint PnP)
   std::string reason;
+  explicit operator bool() const { return status == LocalizationStatus::ok; }
 };
 
 /// Localizes the base: T_world_base = T_world_marker * T_marker_camera * T_camera_base.

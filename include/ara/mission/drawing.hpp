@@ -10,6 +10,7 @@
 #include "ara/core/polygon.hpp"
 #include "ara/localization/marker_localizer.hpp"
 #include "ara/planning/collision.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::mission {
 
@@ -34,9 +35,15 @@ struct Drawing {
 };
 
 struct DrawingParams {
-  double link_gap_m = 0.12;         // m, faces closer than this are linked
+  double link_gap_m = 0.12;
   double footprint_length = 0.28;   // m, robot.yaml's foot_footprint, for `standable`
   double footprint_width = 0.24;    // m
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, link_gap_m, "m", "faces closer than this are linked");
+  }
+
   void validate() const;
 };
 

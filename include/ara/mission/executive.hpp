@@ -21,6 +21,7 @@
 #include "ara/mission/drawing.hpp"
 #include "ara/perception/switching.hpp"
 #include "ara/planning/jump_executor.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::inspection {
 class Segmenter;
@@ -44,49 +45,84 @@ struct MissionParams {
   planning::JumpExecutionParams jump;
   localization::LocalizerParams localizer;
   core::CameraIntrinsics camera;           // the depth camera's (colour and depth share them)
-  double control_rate_hz = 50.0;           // wheel and odometry loop
-  double frame_every_m = 0.04;             // m of travel between camera frames while driving
-  double reach_m = 0.36;                   // m, the robot drives on until the landing is this far ahead of foot A (the paper's jump: 0.35)
-  double edge_clearance_m = 0.02;          // m, a lane ends this far before the drawn face's edge (plus the foot)
-  double settle_s = 1.0;                   // s, at the start, for the magnets to reach their modes
-  double magnet_timeout_s = 3.0;           // s, for an array to report the commanded mode
-  double marker_sigma_xy = 0.004;          // m, a marker fix's standard deviation
-  double marker_sigma_phi = 0.01;          // rad
-  double member_tolerance_m = 0.03;        // m, how far off a drawn face a perceived point may be and still be on it
-  double map_cell_m = 0.01;                // m, defect-map cell
-  double plane_tolerance_m = 0.012;        // m, a depth point this close to a perceived plane is on it (for the map)
-  double candidate_step_m = 0.05;          // m, grid of landings over a perceived plane's drawn face
-  double drawn_margin_m = 0.02;            // m, a landing or follower placement only the drawing vouches for stays this far inside its face
+  double control_rate_hz = 50.0;
+  double frame_every_m = 0.04;
+  double reach_m = 0.36;
+  double edge_clearance_m = 0.02;
+  double settle_s = 1.0;
+  double magnet_timeout_s = 3.0;
+  double marker_sigma_xy = 0.004;
+  double marker_sigma_phi = 0.01;
+  double member_tolerance_m = 0.03;
+  double map_cell_m = 0.01;
+  double plane_tolerance_m = 0.012;
+  double candidate_step_m = 0.05;
+  double drawn_margin_m = 0.02;
   double released_gap_m = 0.006;          // m, a released array's gap when its foot's sole is on steel (the microcontroller's setting)
-  double touch_tolerance_m = 0.0003;       // m, the guarded touch-down stops with the sole this close to the steel
+  double touch_tolerance_m = 0.0003;
   double sensor_spacing_m = 0.16;          // m, between an array's left and right distance sensors (robot.yaml's magnets.width)
-  double level_tolerance_m = 0.00015;      // m, |left - right| the guarded touch-down leaves (the array faults beyond 0.3 mm)
-  double standoff_m = 0.0002;              // m, the guarded move aims the sole this far above the steel (the arm must not press it in)
-  double guard_settle_s = 0.3;             // s, the arm settles this long before the sensors are read
-  double guard_max_m = 0.02;               // m, how far it may move foot B in all
-  double relax_torque_nm = 3.0;            // N m, every joint while both feet are touched, for relax_s: the closed chain
-  double relax_s = 0.3;                    // lets go of its servos' strain before the standing foot is released
-  double seat_torque_nm = 1.0;             // N m, the swing foot's pitch joint (j6 next to foot B, j1 next to foot A) while its
-                                           // array engages: below the magnets' pull, so the sole seats flat on the steel
-                                           // (the two sensors measure roll, nothing measures pitch)
-  // Survey of each member: after its first lane the robot turns round in place, drives back to the
-  // face's other end and turns again, so the camera (looking ahead) sees the face behind the start.
+  double level_tolerance_m = 0.00015;
+  double standoff_m = 0.0002;
+  double guard_settle_s = 0.3;
+  double guard_max_m = 0.02;
+  double relax_torque_nm = 3.0;
+  double relax_s = 0.3;
+  double seat_torque_nm = 1.0;
   bool survey = true;
   double foot_body_length_m = 0.19;        // m, robot.yaml's foot_body: what must stay over the face in a turn
   double foot_body_width_m = 0.21;
-  double turn_clearance_m = 0.01;          // m, of the feet's bodies from the drawn face's edges during a turn
-  double turn_rate = 0.6;                  // rad/s, the wheel speeds' commanded turn rate (the skid turns slower)
-  double turn_gain = 2.0;                  // 1/s, on the heading error (gyro-fused odometry)
-  double inspect_range_m = 0.8;            // m, pixels farther from the camera are not mapped (too few pixels per cell)
-  double turn_accel = 0.5;                 // rad/s^2, the commanded turn rate's ramp
-  double turn_tolerance_rad = 0.02;        // the heading is reached
-  double turn_frame_rad = 0.35;            // a frame every this much turn
-  double turn_timeout_s = 60;              // s, per turn
-  double turn_position_sigma_m = 0.01;     // m, of foot A's position set from a turn's geometry
-  int max_candidates = 40;                 // landings handed to the landing choice, best first
+  double turn_clearance_m = 0.01;
+  double turn_rate = 0.6;
+  double turn_gain = 2.0;
+  double inspect_range_m = 0.8;
+  double turn_accel = 0.5;
+  double turn_tolerance_rad = 0.02;
+  double turn_frame_rad = 0.35;
+  double turn_timeout_s = 60;
+  double turn_position_sigma_m = 0.01;
+  int max_candidates = 40;
   int max_jumps = 8;
-  double max_sim_time_s = 900.0;           // s of robot time: the outer safety net (status aborted)
-  std::uint64_t seed = 1;                  // the planners'
+  double max_sim_time_s = 900.0;
+  std::uint64_t seed = 1;  // the planners' (the run's --seed; not in visit())
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, control_rate_hz, "Hz", "wheel and odometry loop");
+    ARA_PARAM(v, frame_every_m, "m", "of travel between camera frames while driving");
+    ARA_PARAM(v, reach_m, "m", "the robot drives on until the landing is this far ahead of foot A (the paper's jump: 0.35)");
+    ARA_PARAM(v, edge_clearance_m, "m", "a lane ends this far before the drawn face's edge (plus the foot)");
+    ARA_PARAM(v, settle_s, "s", "at the start, for the magnets to reach their modes");
+    ARA_PARAM(v, magnet_timeout_s, "s", "for an array to report the commanded mode");
+    ARA_PARAM(v, marker_sigma_xy, "m", "a marker fix's standard deviation");
+    ARA_PARAM(v, marker_sigma_phi, "rad", "");
+    ARA_PARAM(v, member_tolerance_m, "m", "how far off a drawn face a perceived point may be and still be on it");
+    ARA_PARAM(v, map_cell_m, "m", "defect-map cell");
+    ARA_PARAM(v, plane_tolerance_m, "m", "a depth point this close to a perceived plane is on it (for the map)");
+    ARA_PARAM(v, candidate_step_m, "m", "grid of landings over a perceived plane's drawn face");
+    ARA_PARAM(v, drawn_margin_m, "m", "a landing or follower placement only the drawing vouches for stays this far inside its face");
+    ARA_PARAM(v, touch_tolerance_m, "m", "the guarded touch-down stops with the sole this close to the steel");
+    ARA_PARAM(v, level_tolerance_m, "m", "|left - right| the guarded touch-down leaves (the array faults beyond 0.3 mm)");
+    ARA_PARAM(v, standoff_m, "m", "the guarded move aims the sole this far above the steel (the arm must not press it in)");
+    ARA_PARAM(v, guard_settle_s, "s", "the arm settles this long before the sensors are read");
+    ARA_PARAM(v, guard_max_m, "m", "how far it may move foot B in all");
+    ARA_PARAM(v, relax_torque_nm, "N m", "every joint while both feet are touched, for relax_s: the closed chain");
+    ARA_PARAM(v, relax_s, "s", "lets go of its servos' strain before the standing foot is released");
+    ARA_PARAM(v, seat_torque_nm, "N m", "the swing foot's pitch joint (j6 next to foot B, j1 next to foot A) while its array engages: below the magnets' pull, so the sole seats flat on the steel (the two sensors measure roll, nothing measures pitch)");
+    ARA_PARAM(v, survey, "", "a full turn in place before each jump and on a level last member: the camera, looking ahead, sees the face all round");
+    ARA_PARAM(v, turn_clearance_m, "m", "of the feet's bodies from the drawn face's edges during a turn");
+    ARA_PARAM(v, turn_rate, "rad/s", "the wheel speeds' commanded turn rate (the skid turns slower)");
+    ARA_PARAM(v, turn_gain, "1/s", "on the heading error (gyro-fused odometry)");
+    ARA_PARAM(v, inspect_range_m, "m", "pixels farther from the camera are not mapped (too few pixels per cell)");
+    ARA_PARAM(v, turn_accel, "rad/s^2", "the commanded turn rate's ramp");
+    ARA_PARAM(v, turn_tolerance_rad, "", "the heading is reached");
+    ARA_PARAM(v, turn_frame_rad, "", "a frame every this much turn");
+    ARA_PARAM(v, turn_timeout_s, "s", "per turn");
+    ARA_PARAM(v, turn_position_sigma_m, "m", "of foot A's position set from a turn's geometry");
+    ARA_PARAM(v, max_candidates, "", "landings handed to the landing choice, best first");
+    ARA_PARAM(v, max_jumps, "", "jumps at most in one mission");
+    ARA_PARAM(v, max_sim_time_s, "s", "of robot time: the outer safety net (status aborted)");
+  }
+
   void validate() const;
 };
 

@@ -7,19 +7,31 @@
 #include <Eigen/Geometry>
 
 #include "ara/perception/planes.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::perception {
 
 struct FootingParams {
   double length = 0.28;          // m, footprint along the foot's x that steel must support
   double width = 0.24;           // m, across
-  double cell = 0.01;            // m, support grid cell; the clearance is conservative by 1.9 cells
-  double hole_close = 0.012;     // m, holes and slits narrower than this are closed (sensor dropout), wider ones are not
-  double safety_margin = 0.01;   // m, clearance a placement needs beyond the footprint, after the grid's slack
-  double yaw_step_deg = 15.0;    // yaw sampling over [0, 180) deg (the footprint is symmetric)
-  double margin_saturation = 0.04;  // m, clearances above this rank equal; then nearer the reference wins
-  double candidate_separation = 0.08;  // m, placements reported on one surface are at least this far apart
+  double cell = 0.01;
+  double hole_close = 0.012;
+  double safety_margin = 0.01;
+  double yaw_step_deg = 15.0;
+  double margin_saturation = 0.04;
+  double candidate_separation = 0.08;
   int max_candidates_per_surface = 4;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, cell, "m", "support grid cell; the clearance is conservative by 1.9 cells");
+    ARA_PARAM(v, hole_close, "m", "holes and slits narrower than this are closed (sensor dropout), wider ones are not");
+    ARA_PARAM(v, safety_margin, "m", "clearance a placement needs beyond the footprint, after the grid's slack");
+    ARA_PARAM(v, yaw_step_deg, "deg", "yaw sampling over [0, 180) deg (the footprint is symmetric)");
+    ARA_PARAM(v, margin_saturation, "m", "clearances above this rank equal; then nearer the reference wins");
+    ARA_PARAM(v, candidate_separation, "m", "placements reported on one surface are at least this far apart");
+    ARA_PARAM(v, max_candidates_per_surface, "", "placements reported per surface at most");
+  }
 
   /// Throws ParameterError naming the field.
   void validate() const;

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include "ara/core/params.hpp"
 
 namespace ara::perception {
 
@@ -17,9 +18,14 @@ namespace ara::perception {
 using Points = std::vector<Eigen::Vector3f>;
 
 struct BoundaryParams {
-  double slicing = 0.02;  // alpha_s (m): slice width, Algorithm 1
+  double slicing = 0.02;
 
-  /// Throws std::invalid_argument naming the field unless slicing is finite and > 0.
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, slicing, "m", "alpha_s: slice width, Algorithm 1");
+  }
+
+  /// Throws core::ParameterError naming the field unless slicing is finite and > 0.
   void validate() const;
 };
 
@@ -32,13 +38,20 @@ struct BoundaryParams {
 Points estimate_boundary(const Points& plane_points, const BoundaryParams& params);
 
 struct AreaCheckParams {
-  int n = 5;             // candidate anchor points: the n boundary points closest to the centroid
-  int m = 3;             // boundary neighbours per rectangle point
-  double t = 0.02;       // relative distance tolerance (dimensionless), in [0, 1)
+  int n = 5;
+  int m = 3;
+  double t = 0.02;
   double length = 0.28;  // l (m): foot length, along e_x (towards the centroid)
   double width = 0.24;   // w (m): foot width, along e_y
 
-  /// Throws std::invalid_argument naming the field and value: n, m >= 1; 0 <= t < 1; l, w > 0.
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, n, "", "candidate anchor points: the n boundary points closest to the centroid");
+    ARA_PARAM(v, m, "", "boundary neighbours per rectangle point");
+    ARA_PARAM(v, t, "", "relative distance tolerance (dimensionless), in [0, 1)");
+  }
+
+  /// Throws core::ParameterError naming the field and value: n, m >= 1; 0 <= t < 1; l, w > 0.
   void validate() const;
 };
 
@@ -64,7 +77,7 @@ struct AreaCheckResult {
 /// Algorithm 2: area check and landing pose from the boundary set, the plane's centroid and normal
 /// (any length > 0; normalised here). Non-finite boundary points are skipped. A zero or non-finite
 /// normal or centroid, or fewer than max(n, m, 3) finite boundary points, give area_available = false
-/// with a reason (data problems are outcomes); invalid params throw std::invalid_argument.
+/// with a reason (data problems are outcomes); invalid params throw core::ParameterError.
 AreaCheckResult check_area(const Points& boundary, const Eigen::Vector3d& centroid, const Eigen::Vector3d& normal,
                            const AreaCheckParams& params);
 

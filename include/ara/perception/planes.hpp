@@ -7,18 +7,31 @@
 #include <Eigen/Core>
 
 #include "ara/perception/preprocess.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::perception {
 
 struct PlaneParams {
-  double distance_threshold = 0.01;  // m, RANSAC inlier distance (the real robot's value)
-  int max_iterations = 300;          // RANSAC iterations at most per plane
-  double confidence = 0.995;         // adaptive stop: probability of one all-inlier sample
-  int max_planes = 5;                // planes extracted per frame at most
-  int min_plane_points = 150;        // a plane with fewer inliers ends the search
-  double piece_cell = 0.01;          // m, grid cell for connectivity; a gap wider than this splits
-  int min_piece_points = 60;         // pieces with fewer points are dropped
-  std::uint64_t seed = 1;            // RANSAC sampling seed (every frame starts from it)
+  double distance_threshold = 0.01;
+  int max_iterations = 300;
+  double confidence = 0.995;
+  int max_planes = 5;
+  int min_plane_points = 150;
+  double piece_cell = 0.01;
+  int min_piece_points = 60;
+  std::uint64_t seed = 1;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, distance_threshold, "m", "RANSAC inlier distance (the real robot's value)");
+    ARA_PARAM(v, max_iterations, "", "RANSAC iterations at most per plane");
+    ARA_PARAM(v, confidence, "", "adaptive stop: probability of one all-inlier sample");
+    ARA_PARAM(v, max_planes, "", "planes extracted per frame at most");
+    ARA_PARAM(v, min_plane_points, "", "a plane with fewer inliers ends the search");
+    ARA_PARAM(v, piece_cell, "m", "grid cell for connectivity; a gap wider than this splits");
+    ARA_PARAM(v, min_piece_points, "", "pieces with fewer points are dropped");
+    ARA_PARAM(v, seed, "", "RANSAC sampling seed (every frame starts from it)");
+  }
 
   /// Throws ParameterError naming the field.
   void validate() const;

@@ -7,24 +7,29 @@
 #include <Eigen/Core>
 
 #include "ara/core/cloud.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::perception {
 
 using Points = std::vector<Eigen::Vector3f>;
 
 struct PreprocessParams {
-  int pass_axis = 2;        // axis of the pass-through filter in the cloud's frame: 0 x, 1 y, 2 z
-  // m, keep points with pass_min <= p[axis] <= pass_max. The real robot used [0.5, 0.72] with its
-  // camera mount; with ours (config/robot.yaml) that band is only 0.31 m deep on level steel, too
-  // little to see a landing 7 cm lower whole, so ours is [0.45, 1.0].
+  int pass_axis = 2;
   double pass_min = 0.45;
   double pass_max = 1.0;
-  double voxel_leaf = 0.005;  // m, cube side of the voxel grid; <= 0 disables downsampling
-  double max_abs_coordinate = 100.0;  // m, points beyond are dropped as corrupt
-  // Organised clouds only: use every pixel_stride-th pixel of every pixel_stride-th row. The sensor's
-  // pixels (1-2 mm apart at 0.5-1 m) are finer than the 5 mm voxels, so stride 2 still hits every
-  // voxel, at a quarter of the work; 1 is PCL's VoxelGrid exactly.
+  double voxel_leaf = 0.005;
+  double max_abs_coordinate = 100.0;
   int pixel_stride = 2;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, pass_axis, "", "axis of the pass-through filter in the cloud's frame: 0 x, 1 y, 2 z");
+    ARA_PARAM(v, pass_min, "m", "keep points with pass_min <= p[axis] <= pass_max. The real robot used [0.5, 0.72] with its camera mount; with ours (config/robot.yaml) that band is only 0.31 m deep on level steel, too little to see a landing 7 cm lower whole, so ours is [0.45, 1.0].");
+    ARA_PARAM(v, pass_max, "m", "see pass_min");
+    ARA_PARAM(v, voxel_leaf, "m", "cube side of the voxel grid; <= 0 disables downsampling");
+    ARA_PARAM(v, max_abs_coordinate, "m", "points beyond are dropped as corrupt");
+    ARA_PARAM(v, pixel_stride, "", "Organised clouds only: use every pixel_stride-th pixel of every pixel_stride-th row. The sensor's pixels (1-2 mm apart at 0.5-1 m) are finer than the 5 mm voxels, so stride 2 still hits every voxel, at a quarter of the work; 1 is PCL's VoxelGrid exactly.");
+  }
 
   /// Throws ParameterError naming the field.
   void validate() const;

@@ -13,6 +13,7 @@
 #include "ara/perception/paper_area.hpp"
 #include "ara/perception/planes.hpp"
 #include "ara/perception/preprocess.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::core {
 class YamlMap;
@@ -26,14 +27,28 @@ const char* to_string(Mode mode);
 struct SwitchingParams {
   PreprocessParams preprocess;
   PlaneParams planes;
-  BoundaryParams boundary;   // Algorithm 1
-  AreaCheckParams area;      // Algorithm 2
-  FootingParams footing;     // ours
-  double base_height = 0.0;            // m, height of the standing surface in the base frame (the sole)
-  double height_tolerance = 0.01;      // m, |z_base - base_height| for "equal" in Eq. 4
-  double attitude_tolerance_deg = 5.0; // deg, angle between a surface's normal and base z for "level"
-  double continuation_tolerance = 0.03;  // m, the standing surface must reach this close to the view's near limit
-  core::CameraIntrinsics camera;         // of the cloud, to find the nearest base-plane point in view
+  BoundaryParams boundary;
+  AreaCheckParams area;
+  FootingParams footing;
+  double base_height = 0.0;
+  double height_tolerance = 0.01;
+  double attitude_tolerance_deg = 5.0;
+  double continuation_tolerance = 0.03;
+  core::CameraIntrinsics camera;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, preprocess, "", "pass-through filter and voxel downsampling");
+    ARA_PARAM(v, planes, "", "RANSAC planes, split into connected pieces");
+    ARA_PARAM(v, boundary, "", "Algorithm 1");
+    ARA_PARAM(v, area, "", "Algorithm 2 (the footprint is robot.yaml's foot_footprint)");
+    ARA_PARAM(v, footing, "", "our footing check (the footprint is robot.yaml's foot_footprint)");
+    ARA_PARAM(v, base_height, "m", "height of the standing surface in the base frame (the sole)");
+    ARA_PARAM(v, height_tolerance, "m", "|z_base - base_height| for \"equal\" in Eq. 4, with depth noise");
+    ARA_PARAM(v, attitude_tolerance_deg, "deg", "angle between a surface's normal and base z for \"level\"");
+    ARA_PARAM(v, continuation_tolerance, "m", "the standing surface must reach this close to the view's near limit");
+    ARA_PARAM(v, camera, "", "intrinsics of the cloud, to find the nearest base-plane point in view");
+  }
 
   /// Throws ParameterError naming the field.
   void validate() const;
@@ -46,6 +61,10 @@ struct SwitchingParams {
   /// check; a robot fact, not a perception parameter, so perception.yaml has no key for it. Validates.
   void set_footprint(double length, double width);
 };
+
+/// Throws InputError pointing to config/robot.yaml when a `perception:` mapping sets the footprint
+/// (area or footing length / width): the footprint is a robot fact, not a perception parameter.
+void reject_footprint_keys(const core::YamlMap& perception);
 
 /// A placement in the base frame.
 struct Landing {
@@ -84,8 +103,17 @@ struct Timing {
   double preprocess_ms = 0, planes_ms = 0, paper_ms = 0, footing_ms = 0, decision_ms = 0, total_ms = 0;
 };
 
+/// The decision's outcome: mobile or inchworm (a target), or why there is none: too few valid points
+/// in the region of interest (an empty, all-NaN or out-of-range cloud), no plane, or planes without
+/// a supported footprint.
+enum class DecisionStatus { mobile, inchworm, no_points, no_surface, no_landing };
+const char* to_string(DecisionStatus s);
+
 struct Decision {
   Mode mode = Mode::none;
+  DecisionStatus status = DecisionStatus::no_points;
+  std::string reason;               // the status in a sentence; `reasons` has the whole trail
+  explicit operator bool() const { return mode != Mode::none; }
   // Ours, on the surface that decides (the standing one if any, else the target's):
   bool plane_available = false, area_available = false, height_available = false, switch_on = false;
   std::optional<Landing> target;    // mobile: a placement ahead on the standing surface; inchworm: the landing
@@ -103,6 +131,27 @@ struct Decision {
 /// +infinity when the plane is not in view. Rays every 4 px.
 double view_near_limit(const core::CameraIntrinsics& camera, const Eigen::Isometry3d& T_base_camera,
                        const PreprocessParams& roi, double base_height, double corridor_half_width);
+
+// The stages of SwitchingPerception::perceive, each callable and tested alone: 1. pre-processing
+// (VoxelGrid::filter), 2. planes (PlaneDetector::detect), then these.
+
+/// 3. Each surface (camera frame) reported in the base frame with Eq. 3-4's height check, the level
+/// check and whether it reaches the robot (points in the foot's corridor at the view's near limit,
+/// `view_near_limit_x`, within continuation_tolerance).
+std::vector<SurfaceReport> report_surfaces(const std::vector<Surface>& surfaces, const Eigen::Isometry3d& T_base_camera,
+                                           const SwitchingParams& params, double view_near_limit_x);
+/// 4. Ours: every supported placement on every surface (camera frame), best first (saturated
+/// clearance, then nearer `robot_in_camera`); sets each report's `footprints`.
+void find_footing(const std::vector<Surface>& surfaces, const FootingParams& params, const Eigen::Vector3d& robot_in_camera,
+                  FootingFinder& finder, std::vector<Footprint>& ranked, std::vector<SurfaceReport>& reports);
+/// 5. The paper's S on the largest plane (Eq. 1-4 with Algorithms 1 and 2), as the paper computes it.
+PaperResult paper_checks(const std::vector<Surface>& surfaces, const std::vector<SurfaceReport>& reports,
+                         const Eigen::Isometry3d& T_base_camera, const SwitchingParams& params);
+/// 6. The decision from `d.surfaces` and the ranked placements: the standing surface (at base
+/// height, level, reaching the robot; the largest such) with a footprint is mobile, else the best
+/// placement elsewhere is inchworm, else none. Sets mode, status, reason, the S flags, target and
+/// candidates (base frame).
+void decide(const std::vector<Footprint>& ranked, const Eigen::Isometry3d& T_base_camera, Decision& d);
 
 /// Holds the buffers of the pipeline; one instance per camera stream.
 class SwitchingPerception {

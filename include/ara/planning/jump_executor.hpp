@@ -16,12 +16,22 @@
 #include "ara/planning/jump_planner.hpp"
 #include "ara/planning/jump_sequence.hpp"
 #include "ara/planning/landing.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::planning {
 
 struct JumpExecutionParams {
   LandingParams landing;
-  int max_retries = 2;  // re-plans after failures (JumpSequence)
+  int max_retries = 2;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, landing, "", "");
+    ARA_PARAM(v, max_retries, "", "re-plans after failures (JumpSequence)");
+    ARA_PARAM(v, convenient, "rad", "P_conv: foot B lifted behind the robot (the paper's convenient pose), joints 1-6");
+    ARA_PARAM(v, mobile, "", "T_footA_footB of the mobile configuration (m, rad)");
+  }
+
   /// P_conv: foot B lifted behind the robot (the paper's convenient pose), rad.
   kinematics::JointVector convenient = (kinematics::JointVector() << -0.9, 0.0, -0.6, 0.5, 0.0, 0.0).finished();
   /// T_footA_footB of the mobile configuration: both soles on one plane, foot B 0.30 m behind foot

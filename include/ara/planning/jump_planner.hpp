@@ -14,6 +14,7 @@
 
 #include "ara/kinematics/robot_model.hpp"
 #include "ara/planning/collision.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::kinematics {
 class IkSolver;
@@ -30,18 +31,34 @@ enum class JumpPlanner {
 const char* to_string(JumpPlanner planner);
 
 struct JumpPlanParams {
-  double standoff = 0.02;          // m, along the target's normal, where the approach starts
-  int approach_steps = 10;         // IK poses along the approach
-  double resolution = 0.005;       // rad, largest joint step between checked states (dense check)
-  double planning_resolution = 0.02;  // rad, edge checks while planning; the result is re-checked at `resolution`
-  int ik_attempts = 300;           // IK attempts for the goal solutions (several distinct ones), at most
-  int ik_patience = 50;            // IK restarts in a row without a new goal solution before it stops early
-  int max_planner_iterations = 20000;  // RRT-Connect's bound per solve (its termination-condition checks)
-  double timeout_s = 10.0;         // safety net only: planning still running after this stops with status timeout
-  double max_velocity = 0.5;       // rad/s, every joint
-  double max_acceleration = 1.0;   // rad/s^2, every joint
-  double sample_period = 0.01;     // s, of the returned trajectory
+  double standoff = 0.02;
+  int approach_steps = 10;
+  double resolution = 0.005;
+  double planning_resolution = 0.02;
+  int ik_attempts = 300;
+  int ik_patience = 50;
+  int max_planner_iterations = 20000;
+  double timeout_s = 10.0;
+  double max_velocity = 0.5;
+  double max_acceleration = 1.0;
+  double sample_period = 0.01;
   JumpPlanner planner = JumpPlanner::ours;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, standoff, "m", "along the target's normal, where the approach starts");
+    ARA_PARAM(v, approach_steps, "", "IK poses along the approach");
+    ARA_PARAM(v, resolution, "rad", "largest joint step between checked states (dense check)");
+    ARA_PARAM(v, planning_resolution, "rad", "edge checks while planning; the result is re-checked at `resolution`");
+    ARA_PARAM(v, ik_attempts, "", "IK attempts for the goal solutions (several distinct ones), at most");
+    ARA_PARAM(v, ik_patience, "", "IK restarts in a row without a new goal solution before it stops early");
+    ARA_PARAM(v, max_planner_iterations, "", "RRT-Connect's bound per solve (its termination-condition checks)");
+    ARA_PARAM(v, timeout_s, "s", "safety net only: planning still running after this stops with status timeout");
+    ARA_PARAM(v, max_velocity, "rad/s", "every joint");
+    ARA_PARAM(v, max_acceleration, "rad/s^2", "every joint");
+    ARA_PARAM(v, sample_period, "s", "of the returned trajectory");
+  }
+
   void validate() const;
 };
 

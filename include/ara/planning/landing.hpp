@@ -14,6 +14,7 @@
 #include "ara/kinematics/robot_model.hpp"
 #include "ara/planning/collision.hpp"
 #include "ara/planning/jump_planner.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::planning {
 
@@ -60,8 +61,15 @@ struct LandingChoice {
 };
 
 struct LandingParams {
-  JumpPlanParams plan;          // for each candidate that passes the screen
-  int screen_ik_attempts = 100;  // IK attempts of each screening solve (landing pose, stand-off)
+  JumpPlanParams plan;
+  int screen_ik_attempts = 100;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, plan, "", "for each candidate that passes the screen");
+    ARA_PARAM(v, screen_ik_attempts, "", "IK attempts of each screening solve (landing pose, stand-off)");
+  }
+
   void validate() const;
 };
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ara/control/magnet.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::sim {
 
@@ -26,24 +27,47 @@ enum class MagnetSensorFault { none, stuck, out_of_range, bias };
 struct MagnetPlantParams {
   double magnet_force_contact_n = 200.0;     // N, attraction of one array half at contact (F0)
   double magnet_gap_scale_m = 1.0e-3;        // m, g0 in F(g)
-  double moving_mass_kg = 1.2;               // kg, the whole array (bar and magnets)
-  double supply_voltage_v = 12.0;            // V, at |PWM| = pwm_max
-  double pwm_max = 255.0;                    // PWM counts for the full supply voltage
-  double armature_resistance_ohm = 4.0;      // ohm, per motor
-  double motor_constant = 0.01;              // N m/A = V s/rad (Kt = Ke), per motor
-  double rotor_inertia_kgm2 = 5.0e-8;        // kg m^2, rotor and gearbox input, at the motor shaft
-  double gear_ratio = 30.0;                  // motor turns per screw turn
-  double screw_lead_m = 2.0e-3;              // m of travel per screw turn
-  double screw_efficiency = 0.4;             // forward efficiency of the screw thread, (0, 1]
-  double coulomb_friction_n = 10.0;          // N per side, load-independent part
-  double viscous_friction_n_s_per_m = 500.0; // N s/m per side
-  std::array<double, 2> motor_constant_scale{1.0, 1.0};  // per side (left, right): multiplies Kt = Ke
-  std::array<double, 2> friction_scale{1.0, 1.0};        // per side: multiplies both friction terms
-  double step_s = 1.0e-4;                    // s, internal integration step (semi-implicit Euler)
-  double sensor_noise_m = 0.015e-3;          // m, standard deviation of each reading's Gaussian noise
-  double sensor_resolution_m = 0.01e-3;      // m, quantisation step of the readings (0: none)
-  double sensor_range_min_m = 0.0;           // m, a distance below this reads NaN
-  double sensor_range_max_m = 10.0e-3;       // m, a distance above this reads NaN
+  double moving_mass_kg = 1.2;
+  double supply_voltage_v = 12.0;
+  double pwm_max = 255.0;
+  double armature_resistance_ohm = 4.0;
+  double motor_constant = 0.01;
+  double rotor_inertia_kgm2 = 5.0e-8;
+  double gear_ratio = 30.0;
+  double screw_lead_m = 2.0e-3;
+  double screw_efficiency = 0.4;
+  double coulomb_friction_n = 10.0;
+  double viscous_friction_n_s_per_m = 500.0;
+  std::array<double, 2> motor_constant_scale{1.0, 1.0};
+  std::array<double, 2> friction_scale{1.0, 1.0};
+  double step_s = 1.0e-4;
+  double sensor_noise_m = 0.015e-3;
+  double sensor_resolution_m = 0.01e-3;
+  double sensor_range_min_m = 0.0;
+  double sensor_range_max_m = 10.0e-3;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, moving_mass_kg, "kg", "the whole array (bar and magnets)");
+    ARA_PARAM(v, supply_voltage_v, "V", "at |PWM| = pwm_max");
+    ARA_PARAM(v, pwm_max, "PWM counts", "for the full supply voltage");
+    ARA_PARAM(v, armature_resistance_ohm, "ohm", "per motor");
+    ARA_PARAM(v, motor_constant, "N m/A", "= V s/rad (Kt = Ke), per motor");
+    ARA_PARAM(v, rotor_inertia_kgm2, "kg m^2", "rotor and gearbox input, at the motor shaft");
+    ARA_PARAM(v, gear_ratio, "", "motor turns per screw turn");
+    ARA_PARAM(v, screw_lead_m, "m", "of travel per screw turn");
+    ARA_PARAM(v, screw_efficiency, "", "forward efficiency of the screw thread, (0, 1]");
+    ARA_PARAM(v, coulomb_friction_n, "N", "per side, load-independent part");
+    ARA_PARAM(v, viscous_friction_n_s_per_m, "N s/m", "per side");
+    ARA_PARAM(v, motor_constant_scale, "", "per side (left, right): multiplies Kt = Ke");
+    ARA_PARAM(v, friction_scale, "", "per side: multiplies both friction terms");
+    ARA_PARAM(v, step_s, "s", "internal integration step (semi-implicit Euler)");
+    ARA_PARAM(v, sensor_noise_m, "m", "standard deviation of each reading's Gaussian noise");
+    ARA_PARAM(v, sensor_resolution_m, "m", "quantisation step of the readings (0: none)");
+    ARA_PARAM(v, sensor_range_min_m, "m", "a distance below this reads NaN");
+    ARA_PARAM(v, sensor_range_max_m, "m", "a distance above this reads NaN");
+  }
+
   /// Throws ParameterError naming the field and its value.
   void validate() const;
 };

@@ -9,26 +9,47 @@
 #include "ara/core/robot_facts.hpp"
 #include "ara/kinematics/robot_model.hpp"
 #include "ara/world/world.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::sim {
 
 /// Solver and actuator choices of the physics model (ours; docs/simulation.md gives the reasons).
 struct PhysicsParams {
-  double timestep_s = 0.004;      // s, one physics step and servo update (the magnet arrays run at 1 kHz inside it)
-  int solver_iterations = 30;     // MuJoCo's Newton solver
-  int noslip_iterations = 5;      // MuJoCo's no-slip post-solver: static friction without creep
-  double impratio = 10.0;         // frictional-to-normal impedance ratio (elliptic cones): stiff friction
-  double contact_timeconst_s = 0.008;  // s, solref[0] of every contact (>= 2 timesteps)
-  double joint_armature = 0.05;   // kg m^2, each arm joint's geared rotor reflected to the joint
-  double joint_kp = 3000.0;       // N m/rad, the arm servos' position gain
-  double joint_kd = 30.0;         // N m s/rad, their damping (implicit, as joint damping; with velocity feedforward)
-  double joint_ki = 15000.0;      // N m/(rad s), their integral (gravity), clamped to the effort
-  double wheel_armature = 0.002;  // kg m^2, each wheel's geared rotor
-  double wheel_kp = 40.0;         // N m/rad, the wheel servos (tracking the integrated velocity command)
-  double wheel_kd = 0.5;          // N m s/rad (implicit, with velocity feedforward)
-  double wheel_mass_kg = 0.1;     // kg, each of the four wheels (part of the foot's mass)
-  double pad_radius_m = 0.004;    // m, the array face's contact spheres at its corners
-  double body_clearance_m = 0.003;// m, the foot body's bottom above the sole (wheels and array face touch first)
+  double timestep_s = 0.004;
+  int solver_iterations = 30;
+  int noslip_iterations = 5;
+  double impratio = 10.0;
+  double contact_timeconst_s = 0.008;
+  double joint_armature = 0.05;
+  double joint_kp = 3000.0;
+  double joint_kd = 30.0;
+  double joint_ki = 15000.0;
+  double wheel_armature = 0.002;
+  double wheel_kp = 40.0;
+  double wheel_kd = 0.5;
+  double wheel_mass_kg = 0.1;
+  double pad_radius_m = 0.004;
+  double body_clearance_m = 0.003;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, timestep_s, "s", "one physics step and servo update (the magnet arrays run at 1 kHz inside it)");
+    ARA_PARAM(v, solver_iterations, "", "MuJoCo's Newton solver");
+    ARA_PARAM(v, noslip_iterations, "", "MuJoCo's no-slip post-solver: static friction without creep");
+    ARA_PARAM(v, impratio, "", "frictional-to-normal impedance ratio (elliptic cones): stiff friction");
+    ARA_PARAM(v, contact_timeconst_s, "s", "solref[0] of every contact (>= 2 timesteps)");
+    ARA_PARAM(v, joint_armature, "kg m^2", "each arm joint's geared rotor reflected to the joint");
+    ARA_PARAM(v, joint_kp, "N m/rad", "the arm servos' position gain");
+    ARA_PARAM(v, joint_kd, "N m s/rad", "their damping (implicit, as joint damping; with velocity feedforward)");
+    ARA_PARAM(v, joint_ki, "N m/(rad s)", "their integral (gravity), clamped to the effort");
+    ARA_PARAM(v, wheel_armature, "kg m^2", "each wheel's geared rotor");
+    ARA_PARAM(v, wheel_kp, "N m/rad", "the wheel servos (tracking the integrated velocity command)");
+    ARA_PARAM(v, wheel_kd, "N m s/rad", "(implicit, with velocity feedforward)");
+    ARA_PARAM(v, wheel_mass_kg, "kg", "each of the four wheels (part of the foot's mass)");
+    ARA_PARAM(v, pad_radius_m, "m", "the array face's contact spheres at its corners");
+    ARA_PARAM(v, body_clearance_m, "m", "the foot body's bottom above the sole (wheels and array face touch first)");
+  }
+
   void validate() const;
 };
 

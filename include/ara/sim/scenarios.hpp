@@ -15,6 +15,10 @@
 namespace ara::sim {
 
 enum class Scenario { park_wall, cantilever, drive, jump };
+/// held (stood to the end), fell, completed (drive and jump reached their end), failed (a jump step
+/// did not complete: the reason says which), faulted (a magnet controller latched a fault).
+enum class ScenarioStatus { held, fell, completed, failed, faulted };
+const char* to_string(ScenarioStatus s);
 const char* to_string(Scenario s);
 Scenario scenario_from_string(const std::string& name);  // throws InputError listing the names
 
@@ -54,9 +58,7 @@ struct ScenarioEvent {
 
 struct ScenarioResult {
   std::string scenario;
-  /// held (stood to the end), fell, completed (drive and jump reached their end), failed (a jump
-  /// step did not complete: the reason says which), faulted (a magnet controller latched a fault).
-  std::string outcome;
+  ScenarioStatus status = ScenarioStatus::failed;
   FallReport fall;
   std::string reason;
   double sim_time_s = 0, wall_time_s = 0, realtime_factor = 0;

@@ -22,24 +22,41 @@
 #include "ara/sim/mjcf.hpp"
 #include "ara/world/rgbd_camera.hpp"
 #include "ara/world/world.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::sim {
 
 /// Sensor noise and the simulation's own settings (ours; docs/simulation.md).
 struct SimParams {
   PhysicsParams physics;
-  MagnetPlantParams magnet_plant;               // the arrays' lead screws and sensors (force from RobotFacts)
+  MagnetPlantParams magnet_plant;
   control::MagnetControlParams magnet_control;  // the microcontroller's distance control
-  double gyro_noise_rad_s = 0.002;   // rad/s, white, per sample
-  double gyro_bias_rad_s = 0.003;    // rad/s, constant per axis (signs from the seed)
-  double accel_noise_m_s2 = 0.02;    // m/s^2
-  double accel_bias_m_s2 = 0.05;     // m/s^2
-  double joint_encoder_resolution_rad = 2 * 3.141592653589793 / 16384;  // 14-bit absolute encoders
-  double magnet_ray_range_m = 0.03;  // m, beyond this below the array there is no steel for it
-  int magnet_samples = 3;            // per side of the array face: samples^2 points carry its pull
-  double fall_speed_m_s = 0.6;       // m/s, a foot this fast is falling (the arm moves a foot at <= 0.4 m/s)
-  double airborne_s = 0.2;           // s, no wheel or pad on steel this long: falling
+  double gyro_noise_rad_s = 0.002;
+  double gyro_bias_rad_s = 0.003;
+  double accel_noise_m_s2 = 0.02;
+  double accel_bias_m_s2 = 0.05;
+  double joint_encoder_resolution_rad = 2 * 3.141592653589793 / 16384;
+  double magnet_ray_range_m = 0.03;
+  int magnet_samples = 3;
+  double fall_speed_m_s = 0.6;
+  double airborne_s = 0.2;
   std::optional<world::CameraModel> camera;  // none: capture() throws
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, physics, "", "");
+    ARA_PARAM(v, magnet_plant, "", "the arrays' lead screws and sensors (force from RobotFacts)");
+    ARA_PARAM(v, gyro_noise_rad_s, "rad/s", "white, per sample");
+    ARA_PARAM(v, gyro_bias_rad_s, "rad/s", "constant per axis (signs from the seed)");
+    ARA_PARAM(v, accel_noise_m_s2, "m/s^2", "");
+    ARA_PARAM(v, accel_bias_m_s2, "m/s^2", "");
+    ARA_PARAM(v, joint_encoder_resolution_rad, "rad", "14-bit absolute encoders");
+    ARA_PARAM(v, magnet_ray_range_m, "m", "beyond this below the array there is no steel for it");
+    ARA_PARAM(v, magnet_samples, "", "per side of the array face: samples^2 points carry its pull");
+    ARA_PARAM(v, fall_speed_m_s, "m/s", "a foot this fast is falling (the arm moves a foot at <= 0.4 m/s)");
+    ARA_PARAM(v, airborne_s, "s", "no wheel or pad on steel this long: falling");
+  }
+
   void validate() const;
 };
 

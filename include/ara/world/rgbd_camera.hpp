@@ -11,6 +11,7 @@
 #include "ara/core/cloud.hpp"
 #include "ara/core/image.hpp"
 #include "ara/world/world.hpp"
+#include "ara/core/params.hpp"
 
 namespace ara::core {
 class YamlMap;
@@ -21,18 +22,36 @@ namespace ara::world {
 /// Axial depth noise sigma(z) = base + quadratic * (z - reference)^2 (Nguyen, Izadi, Lovell 2012).
 struct DepthNoise {
   bool enabled = true;
-  double base = 0.0012;       // m
-  double quadratic = 0.0019;  // 1/m
-  double reference = 0.4;     // m
+  double base = 0.0012;
+  double quadratic = 0.0019;
+  double reference = 0.4;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, enabled, "", "");
+    ARA_PARAM(v, base, "m", "");
+    ARA_PARAM(v, quadratic, "1/m", "sigma(z) = base + quadratic (z - reference)^2 (Nguyen, Izadi, Lovell 2012)");
+    ARA_PARAM(v, reference, "m", "");
+  }
+
   double sigma(double z) const { return base + quadratic * (z - reference) * (z - reference); }
 };
 
 struct CameraModel {
   core::CameraIntrinsics intrinsics;
   DepthNoise noise;
-  double min_range = 0.4;  // m, depth (optical z) below which pixels are invalid
-  double max_range = 3.5;  // m, depth above which pixels are invalid
-  double dropout = 0.0;    // probability that a valid pixel is reported NaN, [0, 1)
+  double min_range = 0.4;
+  double max_range = 3.5;
+  double dropout = 0.0;
+
+  template <class V>
+  void visit(V& v) {
+    ARA_PARAM(v, intrinsics, "", "");
+    ARA_PARAM(v, noise, "", "");
+    ARA_PARAM(v, min_range, "m", "depth (optical z) below which pixels are invalid");
+    ARA_PARAM(v, max_range, "m", "depth above which pixels are invalid");
+    ARA_PARAM(v, dropout, "", "probability that a valid pixel is reported NaN, [0, 1)");
+  }
 
   /// Throws ParameterError naming the bad field and its value.
   void validate() const;

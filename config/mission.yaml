@@ -1,0 +1,40 @@
+# The mission section of ara's configuration: written by `ara config print mission --yaml` from the defaults in code
+# (a test keeps them equal). Every key is optional; override any in a file given to a verb's --config.
+mission:  # the autonomous mission (Fig. 1)
+  executive:  # the mission's executive
+    control_rate_hz: 50                   # [Hz] wheel and odometry loop
+    frame_every_m: 0.04                   # [m] of travel between camera frames while driving
+    reach_m: 0.36                         # [m] the robot drives on until the landing is this far ahead of foot A (the paper's jump: 0.35)
+    edge_clearance_m: 0.02                # [m] a lane ends this far before the drawn face's edge (plus the foot)
+    settle_s: 1                           # [s] at the start, for the magnets to reach their modes
+    magnet_timeout_s: 3                   # [s] for an array to report the commanded mode
+    marker_sigma_xy: 0.004                # [m] a marker fix's standard deviation
+    marker_sigma_phi: 0.01                # [rad]
+    member_tolerance_m: 0.03              # [m] how far off a drawn face a perceived point may be and still be on it
+    map_cell_m: 0.01                      # [m] defect-map cell
+    plane_tolerance_m: 0.012              # [m] a depth point this close to a perceived plane is on it (for the map)
+    candidate_step_m: 0.05                # [m] grid of landings over a perceived plane's drawn face
+    drawn_margin_m: 0.02                  # [m] a landing or follower placement only the drawing vouches for stays this far inside its face
+    touch_tolerance_m: 0.0003             # [m] the guarded touch-down stops with the sole this close to the steel
+    level_tolerance_m: 0.00015            # [m] |left - right| the guarded touch-down leaves (the array faults beyond 0.3 mm)
+    standoff_m: 0.0002                    # [m] the guarded move aims the sole this far above the steel (the arm must not press it in)
+    guard_settle_s: 0.3                   # [s] the arm settles this long before the sensors are read
+    guard_max_m: 0.02                     # [m] how far it may move foot B in all
+    relax_torque_nm: 3                    # [N m] every joint while both feet are touched, for relax_s: the closed chain
+    relax_s: 0.3                          # [s] lets go of its servos' strain before the standing foot is released
+    seat_torque_nm: 1                     # [N m] the swing foot's pitch joint (j6 next to foot B, j1 next to foot A) while its array engages: below the magnets' pull, so the sole seats flat on the steel (the two sensors measure roll, nothing measures pitch)
+    survey: true                          # a full turn in place before each jump and on a level last member: the camera, looking ahead, sees the face all round
+    turn_clearance_m: 0.01                # [m] of the feet's bodies from the drawn face's edges during a turn
+    turn_rate: 0.6                        # [rad/s] the wheel speeds' commanded turn rate (the skid turns slower)
+    turn_gain: 2                          # [1/s] on the heading error (gyro-fused odometry)
+    inspect_range_m: 0.8                  # [m] pixels farther from the camera are not mapped (too few pixels per cell)
+    turn_accel: 0.5                       # [rad/s^2] the commanded turn rate's ramp
+    turn_tolerance_rad: 0.02              # the heading is reached
+    turn_frame_rad: 0.35                  # a frame every this much turn
+    turn_timeout_s: 60                    # [s] per turn
+    turn_position_sigma_m: 0.01           # [m] of foot A's position set from a turn's geometry
+    max_candidates: 40                    # landings handed to the landing choice, best first
+    max_jumps: 8                          # jumps at most in one mission
+    max_sim_time_s: 900                   # [s] of robot time: the outer safety net (status aborted)
+  drawing:  # the structure's drawing
+    link_gap_m: 0.12                      # [m] faces closer than this are linked
