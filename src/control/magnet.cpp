@@ -228,8 +228,12 @@ MagnetCommand MagnetArrayController::update(const MagnetMeasurement& m) {
   ++step_;
   if (status_ == MagnetStatus::fault || phase_ == Phase::released) return hold();  // released: self-locking screws hold it
   const double raw[2] = {m.gap_left_m, m.gap_right_m};
-  const MagnetFaultSide which[2] = {MagnetFaultSide::left, MagnetFaultSide::right};
+  if (!plausible(raw) || stalled(raw)) return hold();
+  return control_law();
+}
 
+bool MagnetArrayController::plausible(const double raw[2]) {
+  const MagnetFaultSide which[2] = {MagnetFaultSide::left, MagnetFaultSide::right};
   // Out of range: hold at once (never drive on an unknown gap), a fault once it persists.
   bool valid = true;
   for (int i = 0; i < 2; ++i) {
@@ -242,10 +246,10 @@ MagnetCommand MagnetArrayController::update(const MagnetMeasurement& m) {
     if (target_ == MagnetMode::released) continue;  // lifting off: the steel may already be out of reach
     if (++s.invalid_count >= p_.out_of_range_samples) {
       latch(MagnetFault::sensor_out_of_range, which[i], raw[i]);
-      return hold();
+      return false;
     }
   }
-  if (!valid) return hold();
+  if (!valid) return false;
 
   // Stuck: a live sensor's noise changes its reading (noise above the resolution), a stuck one repeats it.
   for (int i = 0; i < 2; ++i) {
@@ -254,7 +258,7 @@ MagnetCommand MagnetArrayController::update(const MagnetMeasurement& m) {
     s.last_raw = raw[i];
     if (s.same_count + 1 >= p_.stuck_samples) {
       latch(MagnetFault::sensor_stuck, which[i], raw[i]);
-      return hold();
+      return false;
     }
   }
 
@@ -269,12 +273,15 @@ MagnetCommand MagnetArrayController::update(const MagnetMeasurement& m) {
   if (std::abs(difference) > p_.disagree_tolerance_m) {
     if (++disagree_count_ >= p_.disagree_samples) {
       latch(MagnetFault::sensor_disagree, MagnetFaultSide::both, difference);
-      return hold();
     }
-    return hold();
+    return false;
   }
   disagree_count_ = 0;
+  return true;
+}
 
+bool MagnetArrayController::stalled(const double raw[2]) {
+  const MagnetFaultSide which[2] = {MagnetFaultSide::left, MagnetFaultSide::right};
   // Stall: a large command over the last stall_samples periods that did not move the gap (the mean
   // of the last readings, less noisy than one). Pressing into the steel stalls the screw on purpose,
   // so contact is left out.
@@ -293,13 +300,16 @@ MagnetCommand MagnetArrayController::update(const MagnetMeasurement& m) {
       const double moved = mean - s.history[(s.stored - p_.stall_samples) % ring];
       if (std::abs(moved) < p_.stall_motion_m) {
         latch(MagnetFault::motor_stalled, which[i], moved);
-        return hold();
+        return true;
       }
     }
     s.history[s.stored % ring] = mean;
     ++s.stored;
   }
+  return false;
+}
 
+MagnetCommand MagnetArrayController::control_law() {
   if (ramp_from_measurement_) {
     setpoint_ = 0.5 * (sides_[0].filtered + sides_[1].filtered);
     ramp_from_measurement_ = false;

@@ -65,6 +65,63 @@ std::vector<Mesh> in_frame(const std::vector<Mesh>& meshes, const Eigen::Isometr
   return out;
 }
 
+// The mobile configuration (foot B on the standing surface) and the predefined move to P_conv: foot B
+// lifted straight off, then a straight joint move, both checked densely. Empty, with `why`, when any
+// part fails.
+std::vector<JointVector> path_to_convenient(const kinematics::RobotModel& robot, const CollisionChecker& checker_a,
+                                            const Mesh& standing, const std::string& standing_surface,
+                                            const JumpExecutionParams& p, std::string& why) {
+  const kinematics::IkSolver ik_a(robot.a_to_b);
+  const kinematics::IkResult mobile = ik_a.solve(p.mobile, p.convenient);
+  if (mobile.status != kinematics::IkStatus::ok) {
+    why = "no IK solution for the mobile configuration: " + mobile.reason;
+    return {};
+  }
+  if (!footprint_on(standing, p.mobile, p.footprint_length, p.footprint_width)) {
+    why = fmt::format("foot B's place in the mobile configuration ({:.2f}, {:.2f}) is not on '{}'", p.mobile.translation().x(),
+                      p.mobile.translation().y(), standing_surface);
+    return {};
+  }
+  const JumpPlanParams& pp = p.landing.plan;
+  std::vector<JointVector> to_conv = lift_off(robot.a_to_b, checker_a, mobile.q, {standing_surface, standing_surface}, pp);
+  if (to_conv.empty() || !dense_check(checker_a, {to_conv.back(), p.convenient}, {standing_surface, ""}, pp.resolution)) {
+    why = "the move from the mobile configuration to P_conv is blocked";
+    return {};
+  }
+  to_conv.push_back(p.convenient);
+  return to_conv;
+}
+
+// The follower's path and place (T_footB_footA) for each accepted candidate.
+using FollowerPaths = std::map<std::size_t, std::pair<std::vector<JointVector>, Eigen::Isometry3d>>;
+
+// The landing choice's further test: the follower's move for a planned landing, foot A lifted off the
+// old surface, then planned in foot B's frame (reversed chain) to its mobile-configuration place on
+// the landing surface. Fills `paths` for the candidates it accepts.
+LandingAcceptance follower_acceptance(const kinematics::RobotModel& robot, const std::vector<Mesh>& environment,
+                                      const std::string& standing_surface, const std::vector<LandingCandidate>& candidates,
+                                      const JumpExecutionParams& p, std::uint64_t seed, FollowerPaths& paths) {
+  return [&robot, &environment, &standing_surface, &candidates, &p, seed, &paths](std::size_t i, const JumpPlan& plan) -> std::string {
+    const JumpPlanParams& pp = p.landing.plan;
+    const std::string& surface = candidates[i].surface;
+    const std::vector<Mesh> env_b = in_frame(environment, candidates[i].pose.inverse());
+    const CollisionChecker checker_b(robot, env_b, BaseFoot::b);
+    const auto it = std::find_if(env_b.begin(), env_b.end(), [&](const Mesh& m) { return m.name == surface; });
+    const std::vector<JointVector> lift = lift_off(robot.b_to_a, checker_b, plan.waypoints.back(), {surface, standing_surface}, pp);
+    if (lift.empty()) return "the follower cannot lift off its surface";
+    const Eigen::Isometry3d place = p.mobile.inverse();  // T_footB_footA of the mobile configuration
+    if (!footprint_on(*it, place, p.footprint_length, p.footprint_width))
+      return fmt::format("the follower's place ({:.2f}, {:.2f}) in the landing foot's frame is not on '{}'", place.translation().x(),
+                         place.translation().y(), surface);
+    const JumpPlan fp = plan_jump(robot, checker_b, lift.back(), place, {surface, surface}, pp, seed + 7 * i + 1);
+    if (!fp) return "the follower cannot follow: " + fp.reason;
+    std::vector<JointVector> path = lift;
+    path.insert(path.end(), fp.waypoints.begin() + 1, fp.waypoints.end());
+    paths[i] = {path, place};
+    return {};
+  };
+}
+
 }  // namespace
 
 const char* to_string(JumpExecutionStatus status) {
@@ -93,47 +150,11 @@ JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vecto
   const CollisionChecker checker_a(robot, environment, BaseFoot::a);
   JumpExecution ex;
 
-  // The mobile configuration (foot B on the standing surface) and the predefined move to P_conv:
-  // foot B lifted straight off, then a straight joint move, both checked densely.
-  const kinematics::IkSolver ik_a(robot.a_to_b);
-  const kinematics::IkResult mobile = ik_a.solve(p.mobile, p.convenient);
-  if (mobile.status != kinematics::IkStatus::ok) {
-    ex.report = "no IK solution for the mobile configuration: " + mobile.reason;
-    return ex;
-  }
-  if (!footprint_on(environment[mesh_index(standing_surface)], p.mobile, p.footprint_length, p.footprint_width)) {
-    ex.report = fmt::format("foot B's place in the mobile configuration ({:.2f}, {:.2f}) is not on '{}'", p.mobile.translation().x(),
-                            p.mobile.translation().y(), standing_surface);
-    return ex;
-  }
-  std::vector<JointVector> to_conv = lift_off(robot.a_to_b, checker_a, mobile.q, {standing_surface, standing_surface}, pp);
-  if (to_conv.empty() || !dense_check(checker_a, {to_conv.back(), p.convenient}, {standing_surface, ""}, pp.resolution)) {
-    ex.report = "the move from the mobile configuration to P_conv is blocked";
-    return ex;
-  }
-  to_conv.push_back(p.convenient);
-
-  // The follower's move for a planned landing: foot A lifted off the old surface, then planned in
-  // foot B's frame (reversed chain) to its mobile-configuration place on the landing surface.
-  std::map<std::size_t, std::pair<std::vector<JointVector>, Eigen::Isometry3d>> follower_of;
-  const LandingAcceptance follower = [&](std::size_t i, const JumpPlan& plan) -> std::string {
-    const std::string& surface = candidates[i].surface;
-    const std::vector<Mesh> env_b = in_frame(environment, candidates[i].pose.inverse());
-    const CollisionChecker checker_b(robot, env_b, BaseFoot::b);
-    const Mesh& surface_b = env_b[mesh_index(surface)];
-    const std::vector<JointVector> lift = lift_off(robot.b_to_a, checker_b, plan.waypoints.back(), {surface, standing_surface}, pp);
-    if (lift.empty()) return "the follower cannot lift off its surface";
-    const Eigen::Isometry3d place = p.mobile.inverse();  // T_footB_footA of the mobile configuration
-    if (!footprint_on(surface_b, place, p.footprint_length, p.footprint_width))
-      return fmt::format("the follower's place ({:.2f}, {:.2f}) in the landing foot's frame is not on '{}'", place.translation().x(),
-                         place.translation().y(), surface);
-    const JumpPlan fp = plan_jump(robot, checker_b, lift.back(), place, {surface, surface}, pp, seed + 7 * i + 1);
-    if (!fp) return "the follower cannot follow: " + fp.reason;
-    std::vector<JointVector> path = lift;
-    path.insert(path.end(), fp.waypoints.begin() + 1, fp.waypoints.end());
-    follower_of[i] = {path, place};
-    return {};
-  };
+  const std::vector<JointVector> to_conv =
+      path_to_convenient(robot, checker_a, environment[mesh_index(standing_surface)], standing_surface, p, ex.report);
+  if (to_conv.empty()) return ex;
+  FollowerPaths follower_of;
+  const LandingAcceptance follower = follower_acceptance(robot, environment, standing_surface, candidates, p, seed, follower_of);
 
   const OutcomeModel model = outcomes ? outcomes : OutcomeModel([](JumpPhase, int, JumpEvent nominal) { return nominal; });
   std::map<JumpPhase, int> visits;

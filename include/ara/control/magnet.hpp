@@ -146,6 +146,12 @@ class MagnetArrayController {
     std::array<double, kMaxStallSamples + 1> history{};     // their averages, a ring
     long stored = 0;                                        // readings stored since reset
   };
+  // The three parts of update(): the readings' plausibility (out of range, stuck, disagreeing; false:
+  // hold this period, a fault latched once it persists) with the gap filter; the stall check (true: a
+  // motor stalled, latched); the set point's ramp and the phase's control law.
+  bool plausible(const double raw[2]);
+  bool stalled(const double raw[2]);
+  MagnetCommand control_law();
   void start_phase(Phase phase);
   void latch(MagnetFault fault, MagnetFaultSide side, double value_m);
   MagnetCommand hold();
