@@ -13,9 +13,8 @@
 
 namespace ara::app {
 
-void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
-  CLI::App* bench = app.add_subcommand("bench", "benchmarks");
-  bench->require_subcommand(1);
+namespace {
+void add_bench_render(CLI::App* bench, Output& out, std::function<void()>& run) {
   auto opts = std::make_shared<bench::RenderBenchOptions>();
   CLI::App* render = bench->add_subcommand("render", "median time to render one 640x480 RGB-D frame on one core");
   render->add_option("--members", opts->members, "plate members in the benchmark world")->capture_default_str()->check(CLI::Range(1, 5000));
@@ -29,7 +28,9 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
                               r["triangles"].get<int>(), r["cpu"].get<std::string>()));
     };
   });
+}
 
+void add_bench_perception(CLI::App* bench, Output& out, std::function<void()>& run) {
   auto popts = std::make_shared<bench::PerceptionBenchOptions>();
   auto probot = std::make_shared<DataFile>(kRobotFacts);
   CLI::App* perception = bench->add_subcommand("perception", "ours vs the PCL pipeline on the same 640x480 frames, one core");
@@ -53,7 +54,9 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       out.emit(r, human);
     };
   });
+}
 
+void add_bench_sim(CLI::App* bench, Output& out, std::function<void()>& run) {
   auto sopts = std::make_shared<bench::SimBenchOptions>();
   auto surdf = std::make_shared<DataFile>(kRobotModel);
   auto srobot = std::make_shared<DataFile>(kRobotFacts);
@@ -79,7 +82,9 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       out.emit(r, human);
     };
   });
+}
 
+void add_bench_control(CLI::App* bench, Output& out, std::function<void()>& run) {
   auto cseed = std::make_shared<std::uint64_t>(1);
   CLI::App* ctl = bench->add_subcommand("control", "tracking on every path with both laws, magnet transitions and faults, step cost");
   ctl->add_option("--seed", *cseed, "noise seed")->capture_default_str();
@@ -96,7 +101,9 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       out.emit(r, human);
     };
   });
+}
 
+void add_bench_jump(CLI::App* bench, Output& out, std::function<void()>& run) {
   auto jopts = std::make_shared<bench::JumpBenchOptions>();
   auto jurdf = std::make_shared<DataFile>(kRobotModel);
   CLI::App* jump = bench->add_subcommand("jump", "jump planning: ours vs plain OMPL RRT-Connect, without and with simplifyMax, on the same queries");
@@ -115,7 +122,9 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       out.emit(r, human);
     };
   });
+}
 
+void add_bench_ik(CLI::App* bench, Output& out, std::function<void()>& run) {
   auto iopts = std::make_shared<bench::IkBenchOptions>();
   auto iurdf = std::make_shared<DataFile>(kRobotModel);
   CLI::App* ik = bench->add_subcommand("ik", "TRAC-IK protocol: ours vs KDL NR_JL on FK poses of random joint vectors");
@@ -137,6 +146,18 @@ void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       out.emit(r, human);
     };
   });
+}
+
+}  // namespace
+
+void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks");
+  add_bench_render(bench, out, run);
+  add_bench_perception(bench, out, run);
+  add_bench_sim(bench, out, run);
+  add_bench_control(bench, out, run);
+  add_bench_jump(bench, out, run);
+  add_bench_ik(bench, out, run);
 }
 
 }  // namespace ara::app
