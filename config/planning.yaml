@@ -17,4 +17,4 @@ planning:  # the jump: landing choice, RRT-Connect, the sequence (Sec. III-D)
     screen_ik_attempts: 100               # IK attempts of each screening solve (landing pose, stand-off)
   max_retries: 2                          # re-plans after failures (JumpSequence)
   convenient: [-0.9, 0, -0.6, 0.5, 0, 0]  # [rad] P_conv: foot B lifted behind the robot (the paper's convenient pose), joints 1-6
-  mobile: {xyz: [-0.3, 0, 0], rpy: [0, -0, 3.141592653589793]}  # T_footA_footB of the mobile configuration (m, rad)
+  mobile: {xyz: [-0.3, 0, 0], rpy: [0, 0, 3.141592653589793]}  # T_footA_footB of the mobile configuration (m, rad)

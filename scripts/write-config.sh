@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 ara="${1:-build}/bin/ara"
 empty=$(mktemp -d)
 trap 'rm -rf "$empty"' EXIT
-for section in $(ARA_DATA_DIR="$empty" "$ara" --json config print | jq -r '[.parameters[].key | split(".")[0]] | unique[]'); do
+for section in $(ARA_DATA_DIR="$empty" "$ara" --json config print --robot config/robot.yaml | jq -r '[.parameters[].key | split(".")[0]] | unique[] | select(. != "robot")'); do
   ARA_DATA_DIR="$empty" "$ara" config print "$section" --yaml >"config/$section.yaml"
   echo "config/$section.yaml"
 done

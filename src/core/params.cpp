@@ -13,6 +13,7 @@ namespace ara::core {
 std::string param_text(double v) {
   if (std::isnan(v)) return ".nan";
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  if (v == 0.0) return "0";  // also -0 (from an rpy, say)
   return fmt::format("{}", v);  // the shortest text that reads back to the same double
 }
 

@@ -71,8 +71,10 @@ expect bench-perception 0 '"pixel_stride":2' -- "$ara" --json bench perception -
 # ara config: every knob with its default and unit; the shipped config/*.yaml are the code's defaults;
 # --config overrides any of them, strictly, on every verb.
 mkdir "$tmp/nodata"
-sections=$(ARA_DATA_DIR="$tmp/nodata" "$ara" --json config print | jq -r '[.parameters[].key | split(".")[0]] | unique | join(" ")')
+sections=$(ARA_DATA_DIR="$tmp/nodata" "$ara" --json config print --robot "$src/config/robot.yaml" | jq -r '[.parameters[].key | split(".")[0]] | unique | map(select(. != "robot")) | join(" ")')
 [ "$(echo "$sections" | wc -w)" -eq 9 ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL config sections: $sections"; }
+# The robot's facts are listed too, from the robot file (the shipped one by default).
+expect config-robot 0 'robot.foot_footprint = \[0.28, 0.24\]  *\[m\]' -- "$ara" config print robot
 for s in $sections; do
   if ARA_DATA_DIR="$tmp/nodata" "$ara" config print "$s" --yaml | cmp -s - "$src/config/$s.yaml"; then
     passed=$((passed + 1))
