@@ -75,8 +75,10 @@ void add_config_verb(CLI::App& app, Output& out, std::function<void()>& run) {
         if (!r.doc.empty()) line += "  " + r.doc;
         human += line + "\n";
       }
-      if (!human.empty()) human.pop_back();
-      out.emit({{"status", "ok"}, {"parameters", list}}, human);
+      if (out.json)
+        out.emit({{"status", "ok"}, {"parameters", list}}, human);
+      else
+        std::fputs(human.c_str(), stdout);  // a listing, for grep and less
     };
   });
 }
