@@ -152,6 +152,7 @@ void add_bench_ik(CLI::App* bench, Output& out, std::function<void()>& run) {
 
 void add_bench_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   CLI::App* bench = app.add_subcommand("bench", "benchmarks");
+  bench->require_subcommand(1);
   add_bench_render(bench, out, run);
   add_bench_perception(bench, out, run);
   add_bench_sim(bench, out, run);

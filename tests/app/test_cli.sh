@@ -41,6 +41,8 @@ expect unwritable 2 "cannot write" -- "$ara" render --world "$src/worlds/girder.
 expect world-json 0 '"views":\["robot_floor"' -- "$ara" --json world --world "$src/worlds/two_slabs.yaml"
 expect bench 0 '"median_ms":' -- "$ara" --json bench render --frames 2 --members 3
 expect bench-bad 2 "" -- "$ara" bench render --frames 0
+expect bench-none 2 "A subcommand is required" -- "$ara" bench
+expect control-none 2 "A subcommand is required" -- "$ara" control
 
 # ara perceive: the JSON contract, from a world and from a PCD, and bad input.
 ex="0.10 0 0.55 -0.6532815 0.6532815 -0.2705981 0.2705981"
