@@ -11,13 +11,13 @@
 namespace ara::app {
 namespace {
 
-// Calls f(section) for the section called `name` (each section is a differently typed struct).
+// Calls f(section, doc) for the section called `name` (each section is a differently typed struct).
 template <class F>
 bool with_section(Config& c, const std::string& name, F&& f) {
   bool found = false;
-  auto finder = [&](const char* key, auto& field, const char*, const char*) {
+  auto finder = [&](const char* key, auto& field, const char*, const char* doc) {
     if (name == key) {
-      f(field);
+      f(field, doc);
       found = true;
     }
   };
@@ -97,7 +97,7 @@ Config load_config(const std::vector<std::string>& files) {
     const core::YamlMap root = core::YamlMap::load_file(path);
     if (root.has("perception")) perception::reject_footprint_keys(root.map("perception"));
     for (const auto& s : Config::sections())
-      if (root.has(s)) with_section(c, s, [&](auto& section) { core::read_params(root.map(s), section); });
+      if (root.has(s)) with_section(c, s, [&](auto& section, const char*) { core::read_params(root.map(s), section); });
     root.finish();
   }
   try {
@@ -116,12 +116,7 @@ std::string config_yaml(const Config& config, const std::string& section) {
       "# The {} section of ara's configuration: written by `ara config print {} --yaml` from the defaults in code\n"
       "# (a test keeps them equal). Every key is optional; override any in a file given to a verb's --config.\n",
       section, section);
-  const char* doc = "";
-  auto docs = [&](const char* key, auto&, const char*, const char* d) {
-    if (section == key) doc = d;
-  };
-  copy.visit(docs);
-  if (!with_section(copy, section, [&](auto& s) { w.section(section.c_str(), doc, s); }))
+  if (!with_section(copy, section, [&](auto& s, const char* doc) { w.section(section.c_str(), doc, s); }))
     throw core::InputError(fmt::format("no section '{}' (sections: {})", section, fmt::join(Config::sections(), ", ")));
   return header + w.text();
 }

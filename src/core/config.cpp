@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "ara/core/error.hpp"
-#include "ara/core/params.hpp"
 #include "ara/core/pose.hpp"
 
 namespace ara::core {
@@ -212,12 +211,6 @@ void YamlMap::finish() const {
     throw InputError(fmt::format("{}: {}: unknown key '{}' (known keys: {})", mark_of(*source_, kv.first),
                                  path_.empty() ? "top level" : path_, key, known));
   }
-}
-
-CameraIntrinsics read_intrinsics(const YamlMap& map, CameraIntrinsics k) {
-  read_params(map, k);
-  k.validate();
-  return k;
 }
 
 Eigen::Isometry3d read_pose(const YamlMap& map) {

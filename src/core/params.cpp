@@ -9,7 +9,9 @@
 #include "ara/core/pose.hpp"
 
 namespace ara::core {
+namespace {
 
+// The text the writer and the table give a value (numbers in their shortest round-trip form).
 std::string param_text(double v) {
   if (std::isnan(v)) return ".nan";
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
@@ -30,7 +32,6 @@ std::string param_text(const Eigen::Isometry3d& v) {
                      param_text(std::vector<double>(rpy.data(), rpy.data() + 3)));
 }
 
-namespace {
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (const char c : s) {
@@ -83,6 +84,16 @@ void ParamReader::value(const char* key, Eigen::Isometry3d& v, const ParamMeta&)
   if (top().has(key)) v = read_pose(top().map(key));
 }
 
+// ---- values as text
+
+void ParamTextVisitor::value(const char* key, double& v, const ParamMeta& m) { put(key, param_text(v), m); }
+void ParamTextVisitor::value(const char* key, int& v, const ParamMeta& m) { put(key, std::to_string(v), m); }
+void ParamTextVisitor::value(const char* key, std::uint64_t& v, const ParamMeta& m) { put(key, std::to_string(v), m); }
+void ParamTextVisitor::value(const char* key, bool& v, const ParamMeta& m) { put(key, v ? "true" : "false", m); }
+void ParamTextVisitor::value(const char* key, std::string& v, const ParamMeta& m) { put(key, quoted(v), m); }
+void ParamTextVisitor::value(const char* key, std::vector<double>& v, const ParamMeta& m) { put(key, param_text(v), m); }
+void ParamTextVisitor::value(const char* key, Eigen::Isometry3d& v, const ParamMeta& m) { put(key, param_text(v), m); }
+
 // ---- writer
 
 bool ParamWriter::begin_group(const char* key, const char* doc) {
@@ -95,7 +106,7 @@ bool ParamWriter::begin_group(const char* key, const char* doc) {
 
 void ParamWriter::end_group() { --depth_; }
 
-void ParamWriter::line(const char* key, const std::string& value, const ParamMeta& m) {
+void ParamWriter::put(const char* key, const std::string& value, const ParamMeta& m) {
   std::string s(2 * static_cast<std::size_t>(depth_), ' ');
   s.append(key).append(": ").append(value);
   const bool unit = m.unit && *m.unit, doc = m.doc && *m.doc;
@@ -108,14 +119,6 @@ void ParamWriter::line(const char* key, const std::string& value, const ParamMet
   text_.append(s).append("\n");
 }
 
-void ParamWriter::value(const char* key, double& v, const ParamMeta& m) { line(key, param_text(v), m); }
-void ParamWriter::value(const char* key, int& v, const ParamMeta& m) { line(key, std::to_string(v), m); }
-void ParamWriter::value(const char* key, std::uint64_t& v, const ParamMeta& m) { line(key, std::to_string(v), m); }
-void ParamWriter::value(const char* key, bool& v, const ParamMeta& m) { line(key, v ? "true" : "false", m); }
-void ParamWriter::value(const char* key, std::string& v, const ParamMeta& m) { line(key, quoted(v), m); }
-void ParamWriter::value(const char* key, std::vector<double>& v, const ParamMeta& m) { line(key, param_text(v), m); }
-void ParamWriter::value(const char* key, Eigen::Isometry3d& v, const ParamMeta& m) { line(key, param_text(v), m); }
-
 // ---- table
 
 bool ParamTable::begin_group(const char* key, const char*) {
@@ -125,18 +128,10 @@ bool ParamTable::begin_group(const char* key, const char*) {
 
 void ParamTable::end_group() { path_.pop_back(); }
 
-void ParamTable::row(const char* key, std::string value, const ParamMeta& m) {
+void ParamTable::put(const char* key, const std::string& value, const ParamMeta& m) {
   std::string k;
   for (const auto& p : path_) k += p + ".";
-  rows_.push_back({k + key, std::move(value), m.unit ? m.unit : "", m.doc ? m.doc : ""});
+  rows_.push_back({k + key, value, m.unit ? m.unit : "", m.doc ? m.doc : ""});
 }
-
-void ParamTable::value(const char* key, double& v, const ParamMeta& m) { row(key, param_text(v), m); }
-void ParamTable::value(const char* key, int& v, const ParamMeta& m) { row(key, std::to_string(v), m); }
-void ParamTable::value(const char* key, std::uint64_t& v, const ParamMeta& m) { row(key, std::to_string(v), m); }
-void ParamTable::value(const char* key, bool& v, const ParamMeta& m) { row(key, v ? "true" : "false", m); }
-void ParamTable::value(const char* key, std::string& v, const ParamMeta& m) { row(key, quoted(v), m); }
-void ParamTable::value(const char* key, std::vector<double>& v, const ParamMeta& m) { row(key, param_text(v), m); }
-void ParamTable::value(const char* key, Eigen::Isometry3d& v, const ParamMeta& m) { row(key, param_text(v), m); }
 
 }  // namespace ara::core

@@ -67,9 +67,6 @@ class YamlMap {
   mutable std::set<std::string> asked_;
 };
 
-/// Camera intrinsics {width, height, fx, fy, cx, cy} (all optional over `defaults`); validated.
-CameraIntrinsics read_intrinsics(const YamlMap& map, CameraIntrinsics defaults = {});
-
 /// A pose written either as {xyz: [..], rpy: [..]} (rpy fixed-axis X-Y-Z, rad, optional) or, for a
 /// camera's optical frame, as {eye: [..], target: [..], up: [..]} (up optional, default +z).
 Eigen::Isometry3d read_pose(const YamlMap& map);

@@ -114,8 +114,22 @@ class ParamReader final : public ParamVisitor {
   std::vector<YamlMap> maps_;  // the mapping of each open group, the caller's first
 };
 
+/// A walker that sees each value as the text the writer writes (numbers in their shortest
+/// round-trip form): the base of ParamWriter and ParamTable.
+class ParamTextVisitor : public ParamVisitor {
+ protected:
+  virtual void put(const char* key, const std::string& value, const ParamMeta& m) = 0;
+  void value(const char* key, double& v, const ParamMeta& m) override;
+  void value(const char* key, int& v, const ParamMeta& m) override;
+  void value(const char* key, std::uint64_t& v, const ParamMeta& m) override;
+  void value(const char* key, bool& v, const ParamMeta& m) override;
+  void value(const char* key, std::string& v, const ParamMeta& m) override;
+  void value(const char* key, std::vector<double>& v, const ParamMeta& m) override;
+  void value(const char* key, Eigen::Isometry3d& v, const ParamMeta& m) override;
+};
+
 /// YAML text of the fields, one `key: value  # [unit] doc` line each, nested structs indented.
-class ParamWriter final : public ParamVisitor {
+class ParamWriter final : public ParamTextVisitor {
  public:
   /// A top-level section: `key:` and the struct's fields under it.
   template <class P>
@@ -127,22 +141,15 @@ class ParamWriter final : public ParamVisitor {
  protected:
   bool begin_group(const char* key, const char* doc) override;
   void end_group() override;
-  void value(const char* key, double& v, const ParamMeta& m) override;
-  void value(const char* key, int& v, const ParamMeta& m) override;
-  void value(const char* key, std::uint64_t& v, const ParamMeta& m) override;
-  void value(const char* key, bool& v, const ParamMeta& m) override;
-  void value(const char* key, std::string& v, const ParamMeta& m) override;
-  void value(const char* key, std::vector<double>& v, const ParamMeta& m) override;
-  void value(const char* key, Eigen::Isometry3d& v, const ParamMeta& m) override;
+  void put(const char* key, const std::string& value, const ParamMeta& m) override;
 
  private:
-  void line(const char* key, const std::string& value, const ParamMeta& m);
   std::string text_;
   int depth_ = 0;
 };
 
 /// Every field as a row: its dotted key path, its value as the writer writes it, unit and doc.
-class ParamTable final : public ParamVisitor {
+class ParamTable final : public ParamTextVisitor {
  public:
   struct Row {
     std::string key, value, unit, doc;
@@ -156,16 +163,9 @@ class ParamTable final : public ParamVisitor {
  protected:
   bool begin_group(const char* key, const char* doc) override;
   void end_group() override;
-  void value(const char* key, double& v, const ParamMeta& m) override;
-  void value(const char* key, int& v, const ParamMeta& m) override;
-  void value(const char* key, std::uint64_t& v, const ParamMeta& m) override;
-  void value(const char* key, bool& v, const ParamMeta& m) override;
-  void value(const char* key, std::string& v, const ParamMeta& m) override;
-  void value(const char* key, std::vector<double>& v, const ParamMeta& m) override;
-  void value(const char* key, Eigen::Isometry3d& v, const ParamMeta& m) override;
+  void put(const char* key, const std::string& value, const ParamMeta& m) override;
 
  private:
-  void row(const char* key, std::string value, const ParamMeta& m);
   std::vector<std::string> path_;
   std::vector<Row> rows_;
 };
@@ -177,10 +177,5 @@ void read_params(const YamlMap& map, P& params) {
   params.visit(reader);
   reader.finish();
 }
-
-/// The text the writer gives a value (numbers in their shortest round-trip form).
-std::string param_text(double v);
-std::string param_text(const std::vector<double>& v);
-std::string param_text(const Eigen::Isometry3d& v);
 
 }  // namespace ara::core
