@@ -51,6 +51,7 @@ find_package(Threads REQUIRED)
 find_package(Torch 1.13 REQUIRED)  # libtorch-dev (CPU): the inspection CNN
 
 include(cmake/ara_module.cmake)
+include(cmake/ara_ros.cmake)  # ROS 1 found or not: ARA_ROS_FOUND
 
 add_subdirectory(src/core)
 add_subdirectory(src/world)
@@ -66,6 +67,9 @@ add_subdirectory(src/sim)
 add_subdirectory(src/mission)
 add_subdirectory(bench)
 add_subdirectory(apps/ara)
+if(ARA_ROS_FOUND)
+  add_subdirectory(ros)
+endif()
 include(cmake/ara_install.cmake)  # the data layout, install rules, the exported package ara::
 
 if(ARA_FUZZ)

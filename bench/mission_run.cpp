@@ -357,12 +357,48 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
     for (const auto& m : drawn.members) names += (names.empty() ? "" : ", ") + m.name;
     throw core::InputError(fmt::format("mission: the goal '{}' is not a member of the world ({})", *o.goal, names));
   }
-  mission::Executive ex(sim.robot(), robot, std::move(drawn), mp, segmenter, prior);
+  // A watcher sees every frame the executive takes: the camera it is given passes each one on.
+  struct WatchedCamera : hal::DepthCamera {
+    hal::DepthCamera* camera = nullptr;
+    std::function<void(const hal::DepthFrame&)> seen;
+    hal::DepthFrame capture() override {
+      hal::DepthFrame f = camera->capture();
+      seen(f);
+      return f;
+    }
+  } watched;
+  hal::Robot body = sim.robot();
+  const hal::Robot hal_body = body;
+  if (o.watcher) {
+    watched.camera = body.camera;
+    body.camera = &watched;
+  }
+  mission::Executive ex(body, robot, std::move(drawn), mp, segmenter, prior);
+  if (o.watcher) watched.seen = [&](const hal::DepthFrame& f) { o.watcher->frame(f, ex.estimate()); };
 
   MissionRun run;
-  double next_sample = 0, next_progress = 0;
+  double next_sample = 0, next_progress = 0, next_watch = 0;
+  std::size_t events_seen = 0;
   sim.set_observer([&] {
     const double t = sim.time_s();
+    if (o.watcher && t + 1e-9 >= next_watch) {
+      next_watch += 1.0 / o.watch_rate_hz;
+      MissionTick k;
+      k.t = t;
+      k.mode = ex.mode();
+      k.T_world_a_estimate = ex.estimate();
+      k.T_world_a_true = sim.foot(hal::Foot::a).T_world_foot;
+      k.T_world_b_true = sim.foot(hal::Foot::b).T_world_foot;
+      k.q = hal_body.arm->joint_angles();
+      for (hal::Foot f : {hal::Foot::a, hal::Foot::b}) {
+        k.magnets[static_cast<int>(f)] = hal_body.magnets->read(f);
+        k.wheels[static_cast<int>(f)] = hal_body.drive->ticks(f);
+      }
+      k.wheel_ticks_per_revolution = hal_body.drive->ticks_per_revolution();
+      o.watcher->tick(k);
+      const auto& events = ex.report().events;
+      for (; events_seen < events.size(); ++events_seen) o.watcher->event(events[events_seen]);
+    }
     if (t + 1e-9 < next_sample) return;
     next_sample += 1.0 / o.sample_rate_hz;
     MissionSample s;
@@ -390,6 +426,8 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
   });
   const mission::MissionReport& rep = ex.run(o.goal);
   sim.set_observer({});
+  if (o.watcher)
+    for (; events_seen < rep.events.size(); ++events_seen) o.watcher->event(rep.events[events_seen]);
   if (o.progress) std::fprintf(stderr, "\n");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 

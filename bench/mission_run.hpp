@@ -3,6 +3,7 @@
 // against the truth that only the simulation knows: falls, localisation error, each member's
 // coverage and defect-map IoU. The executive sees the hal and a drawing of the world offset by an
 // as-built error; this file is the only place that holds both.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -25,6 +26,31 @@ class Segmenter;
 
 namespace ara::bench {
 
+/// One moment of a running mission, for a watcher (ROS topics, a bag): what the executive believes,
+/// what the arrays' controllers report, and the truth that only the simulation knows.
+struct MissionTick {
+  double t = 0;                                                           // s, robot time
+  mission::Mode mode = mission::Mode::start;
+  Eigen::Isometry3d T_world_a_estimate = Eigen::Isometry3d::Identity();  // the executive's belief
+  Eigen::Isometry3d T_world_a_true = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_world_b_true = Eigen::Isometry3d::Identity();
+  kinematics::JointVector q = kinematics::JointVector::Zero();           // the joint encoders (hal)
+  std::array<hal::MagnetReading, 2> magnets;                              // feet a, b (hal)
+  std::array<hal::WheelTicks, 2> wheels;                                  // feet a, b (hal)
+  int wheel_ticks_per_revolution = 1;
+};
+
+/// Watches a mission as it runs, on the mission's thread (it must not command the robot): a tick at
+/// MissionRunOptions::watch_rate_hz of robot time, every camera frame the executive takes, and every
+/// event of the executive's log.
+class MissionWatcher {
+ public:
+  virtual ~MissionWatcher() = default;
+  virtual void tick(const MissionTick& tick) = 0;
+  virtual void frame(const hal::DepthFrame& frame, const Eigen::Isometry3d& T_world_a_estimate) = 0;
+  virtual void event(const mission::MissionEvent& event) = 0;
+};
+
 struct MissionRunOptions {
   std::optional<Eigen::Vector3d> start;  // x, y (world) and yaw (rad) of foot A; none: the world file's first level member, at its end
   std::optional<std::string> goal;
@@ -36,6 +62,8 @@ struct MissionRunOptions {
   double start_error_deg = 0.5;  // deg
   double sample_rate_hz = 20;    // of the recorded truth
   std::string out_dir;           // report.json and pictures; empty: none written
+  MissionWatcher* watcher = nullptr;  // not owned; none: nobody watches
+  double watch_rate_hz = 50;     // of robot time, the watcher's ticks
   bool progress = false;         // a progress line on stderr
   // The parameters (`ara mission` takes them from its configuration). Those that are robot facts
   // (wheels, footprint, foot body) are set from the RobotFacts, the seed from `seed`.

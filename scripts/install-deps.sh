@@ -24,6 +24,13 @@ packages=(
   simavr libsimavr-dev   # the image in the loop (its C API)
   libelf-dev             # libsimavr reads the image with libelf
   libgtest-dev libgmock-dev libbenchmark-dev
+  # ROS 1 (Debian packages it; no ROS 2): the adapters in ros/, built when these are present
+  # (cmake/ara_ros.cmake; the core builds without them: -DARA_ROS=OFF).
+  libroscpp-dev librosbag-dev libtf2-ros-dev libtf2-msgs-dev libros-rosgraph-msgs-dev
+  libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libtrajectory-msgs-dev libvisualization-msgs-dev
+  python3-gencpp python3-genmsg ros-std-msgs ros-geometry-msgs ros-trajectory-msgs   # ara_msgs' generation
+  python3-roslaunch python3-rosmaster python3-rosparam python3-rosbag python3-rostopic python3-rosservice python3-rosnode
+  python3-roslib rospack-tools rosbash ros-robot-state-publisher rviz
 )
 packages+=("$@")  # what a script needs besides (scripts/fuzz.sh: the clang toolchain)
 

@@ -38,3 +38,26 @@ target_include_directories(test_firmware_sil SYSTEM PRIVATE /usr/include/simavr/
 add_dependencies(test_firmware_sil ara_firmware_avr)
 gtest_discover_tests(test_firmware_sil DISCOVERY_TIMEOUT 60)
 add_test(NAME firmware_size COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/test_size.sh ${ARA_FW_ELF})
+
+# The headers the ROS adapters include compile as C++17 with every warning (ROS 1's message headers
+# do not compile as C++20): checked whether or not ROS is installed.
+add_library(test_cxx17_headers OBJECT cxx17/headers.cpp)
+target_link_libraries(test_cxx17_headers PRIVATE ara_bench_mission ara::planning ara::sim ara::world ara_warnings)
+set_target_properties(test_cxx17_headers PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(test_cxx17_headers PRIVATE -Werror)
+
+if(ARA_ROS_FOUND)
+  # The adapters without a master (conversions, markers, bags), then against a real roscore.
+  add_executable(test_ros_bridge ros/test_ros_bridge.cpp)
+  target_link_libraries(test_ros_bridge PRIVATE ara_ros_bridge ara::world ara_warnings GTest::gtest GTest::gtest_main)
+  set_target_properties(test_ros_bridge PROPERTIES CXX_STANDARD 17)
+  gtest_discover_tests(test_ros_bridge DISCOVERY_TIMEOUT 60)
+  add_executable(test_ros_live ros/test_ros_live.cpp)
+  target_link_libraries(test_ros_live PRIVATE ara_ros_convert ara::world nlohmann_json::nlohmann_json ara_warnings GTest::gtest)
+  set_target_properties(test_ros_live PROPERTIES CXX_STANDARD 17)
+  add_test(NAME ros_live COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/test_ros_live.sh ${PROJECT_BINARY_DIR} $<TARGET_FILE:test_ros_live>)
+  add_dependencies(test_ros_live ara_node_perception ara_node_planner ara_node_mission)
+  set_tests_properties(ros_live PROPERTIES TIMEOUT 600)
+  # ara mission --bag records a short mission; ara perceive --bag decides on its clouds.
+  add_test(NAME ros_bag_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/test_bag_cli.sh $<TARGET_FILE:ara> ${PROJECT_SOURCE_DIR})
+endif()

@@ -15,6 +15,9 @@
 #include "generated.hpp"
 #include "mission_run.hpp"
 #include "plot.hpp"
+#ifdef ARA_WITH_ROS
+#include "ara_ros/bag_record.hpp"
+#endif
 
 namespace ara::app {
 
@@ -37,7 +40,7 @@ void write_mission_plots(const std::string& path, const bench::MissionRun& run) 
 
 void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   struct Args {
-    std::string world, out_dir, goal;
+    std::string world, out_dir, goal, bag;
     std::vector<double> start;
     std::vector<std::string> faults;
     bench::MissionRunOptions o;
@@ -62,6 +65,7 @@ void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   cmd->add_option("--as-built", a->o.as_built_m, "m: the drawing's members are off the built ones by up to this")->capture_default_str();
   cmd->add_option("--max-time", a->max_time, "s of robot time before the mission is aborted (default: mission.executive.max_sim_time_s)")->check(CLI::Range(1.0, 1e5));
   cmd->add_option("--out", a->out_dir, "directory for report.json, top.png, oblique.png, timeline.png, storyboard_jumpN.png and mission.mp4")->required();
+  cmd->add_option("--bag", a->bag, "record the mission's ROS topics (docs/ros.md) into this bag (built with ROS; not with --batch)");
   add_data_option(*cmd, "--urdf", a->urdf, "robot model");
   add_data_option(*cmd, "--robot", a->robot, "robot facts");
   add_data_option(*cmd, "--model", a->model, "segmentation model");
@@ -83,6 +87,7 @@ void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       const core::RobotFacts facts = core::load_robot_facts(a->robot.path());
       const inspection::Segmenter model = inspection::Segmenter::load(a->model.path());
       if (a->batch > 0) {
+        if (!a->bag.empty()) throw core::InputError("mission: --bag records one mission, not a --batch");
         // One mission per generated structure, seeds seed .. seed + N - 1, each in out/gen_<seed>.
         const std::uint64_t first = a->o.seed;
         a->o.progress = false;
@@ -104,7 +109,17 @@ void add_mission_verb(CLI::App& app, Output& out, std::function<void()>& run) {
         return;
       }
       const world::World w = a->world.empty() ? bench::generated_world(a->generated) : world::load_world(a->world);
+      std::unique_ptr<bench::MissionWatcher> bag;
+      if (!a->bag.empty()) {
+#ifdef ARA_WITH_ROS
+        bag = ros_bridge::record_mission(a->bag, a->urdf.path(), a->o.sim.camera ? a->o.sim.camera->intrinsics : world::CameraModel{}.intrinsics);
+        a->o.watcher = bag.get();
+#else
+        throw core::InputError("mission --bag: this ara was built without ROS (ARA_ROS=OFF or the ROS packages were missing; scripts/install-deps.sh installs them)");
+#endif
+      }
       bench::MissionRun r = bench::run_mission(w, robot, facts, &model, a->o);
+      bag.reset();  // the bag is closed before the report says the mission ended
       write_mission_plots((std::filesystem::path(a->out_dir) / "timeline.png").string(), r);
       r.report["world"] = a->world.empty() ? fmt::format("generated {}", a->generated) : a->world;
       std::string human = fmt::format("mission {} ({}): jumps {}/{}, robot time {:.1f} s in {:.1f} s wall ({:.1f}x real time), localisation median {:.1f} mm\n",

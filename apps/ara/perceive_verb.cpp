@@ -12,6 +12,9 @@
 #include "cli.hpp"
 #include "perception_eval.hpp"
 #include "perception_viz.hpp"
+#ifdef ARA_WITH_ROS
+#include "ara_ros/bag_read.hpp"
+#endif
 
 namespace ara::app {
 namespace {
@@ -25,6 +28,8 @@ struct PerceiveArgs {
   std::vector<double> roi_z;
   std::string viz;
   std::uint64_t seed = 1;
+  std::string bag, topic = "/camera/depth/points";
+  std::size_t max_frames = 0;
 };
 
 std::string summary(const perception::Decision& d) {
@@ -36,6 +41,30 @@ std::string summary(const perception::Decision& d) {
   s += fmt::format("  {:.2f} ms total", d.timing.total_ms);
   return s;
 }
+// The decision for every cloud of a bag, in order, and how many frames ended each way.
+nlohmann::json perceive_bag(const PerceiveArgs& a, const perception::SwitchingParams& params, const Eigen::Isometry3d& T_base_camera) {
+#ifdef ARA_WITH_ROS
+  perception::SwitchingPerception perception(params);
+  nlohmann::json frames = nlohmann::json::array(), counts = nlohmann::json::object();
+  double ms = 0;
+  for (const auto& c : ros_bridge::read_clouds(a.bag, a.topic, a.max_frames)) {
+    const perception::Decision& d = perception.perceive(c.cloud, T_base_camera);
+    nlohmann::json f = {{"stamp_s", c.stamp_s}, {"frame_id", c.frame_id}, {"points", c.cloud.size()}, {"decision", perception::to_string(d.status)},
+                        {"mode", perception::to_string(d.mode)}, {"reason", d.reason}, {"candidates", d.candidates.size()}, {"ms", d.timing.total_ms}};
+    if (d.target) f["target"] = pose_json(d.target->pose);
+    frames.push_back(f);
+    counts[perception::to_string(d.status)] = counts.value(perception::to_string(d.status), 0) + 1;
+    ms += d.timing.total_ms;
+    std::fprintf(stderr, "  %.3f s: %s (%s)\n", c.stamp_s, perception::to_string(d.status), d.reason.c_str());
+  }
+  return {{"status", "ok"}, {"bag", a.bag}, {"topic", a.topic}, {"clouds", frames.size()}, {"decisions", counts},
+          {"mean_ms", frames.empty() ? 0.0 : ms / static_cast<double>(frames.size())}, {"frames", frames}};
+#else
+  (void)a, (void)params, (void)T_base_camera;
+  throw core::InputError("perceive --bag: this ara was built without ROS (ARA_ROS=OFF or the ROS packages were missing; scripts/install-deps.sh installs them)");
+#endif
+}
+
 }  // namespace
 
 void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
@@ -50,6 +79,9 @@ void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   cmd->add_option("--roi-z", a->roi_z, "pass-through limits on camera z (m)")->expected(2)->type_name("MIN MAX");
   cmd->add_option("--seed", a->seed, "with --world: noise seed")->capture_default_str();
   cmd->add_option("--viz", a->viz, "draw the paper's Fig. 11 and 12 for this frame (PNG)");
+  cmd->add_option("--bag", a->bag, "a ROS bag: the decision for every PointCloud2 on --topic (built with ROS)");
+  cmd->add_option("--topic", a->topic, "with --bag: the cloud topic")->capture_default_str();
+  cmd->add_option("--max-frames", a->max_frames, "with --bag: at most this many clouds (0: all)")->capture_default_str();
   cmd->callback([a, &out, &run] {
     run = [a, &out] {
       perception::SwitchingParams params = config().perception;
@@ -62,6 +94,13 @@ void add_perceive_verb(CLI::App& app, Output& out, std::function<void()>& run) {
       const core::RobotFacts facts = core::load_robot_facts(a->robot.path());
       params.set_footprint(facts.footprint_length, facts.footprint_width);
       const Eigen::Isometry3d T_base_camera = a->extrinsics.empty() ? facts.T_base_camera : core::pose_from_7(a->extrinsics);
+      if (!a->bag.empty()) {
+        if (!a->cloud.empty() || !a->world.empty() || !a->viz.empty()) throw core::InputError("perceive: --bag reads its clouds from the bag: no CLOUD, --world or --viz");
+        const nlohmann::json r = perceive_bag(*a, params, T_base_camera);
+        out.emit(r, fmt::format("{} clouds from {} {}: {} ({:.1f} ms each)", r["clouds"].get<std::size_t>(), a->bag, a->topic, r["decisions"].dump(),
+                                r["mean_ms"].get<double>()));
+        return;
+      }
       core::Cloud cloud;
       if (!a->world.empty()) {
         if (!a->cloud.empty()) throw core::InputError("perceive: give a CLOUD or --world, not both");

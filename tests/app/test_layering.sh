@@ -40,7 +40,7 @@ check_only() {  # check_only PATTERN DIR_REGEX WHAT
 }
 check_only 'mujoco' '^src/sim/' 'MuJoCo'
 check_only 'torch/' '^src/inspection/' 'libtorch'
-check_only 'ros/|roscpp|rosbag' '^ros/' 'ROS'
+check_only '(ros|rosbag|tf2_ros)/' '^(ros|tests/ros)/' 'ROS'
 check_only '(sim_avr|sim_elf|sim_irq|avr_uart|avr_adc|avr_ioport)\.h' '^tests/firmware/' 'simavr'
 # The firmware: freestanding C++14 (avr-g++ 5.4 has no C++ library): its own headers, <stdint.h>,
 # <stddef.h> and avr-libc's only; nothing of ours outside firmware/.

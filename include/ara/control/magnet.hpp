@@ -45,8 +45,8 @@ struct MagnetControlParams {
   double untouched_gap_m = 1.0e-3;
   double released_gap_m = 6.0e-3;  // m, where a released array is lifted to: config/robot.yaml magnets (not in visit())
   double pwm_limit = 255.0;
-  PidGains side_pid{.kp = 300.0, .ki = 600.0, .output_min = -255.0, .output_max = 255.0};
-  PidGains level_pid{.kp = 1500.0, .ki = 3000.0, .output_min = -150.0, .output_max = 150.0};
+  PidGains side_pid{/*kp*/ 300.0, /*ki*/ 600.0, /*kd*/ 0.0, /*output_min*/ -255.0, /*output_max*/ 255.0};
+  PidGains level_pid{/*kp*/ 1500.0, /*ki*/ 3000.0, /*kd*/ 0.0, /*output_min*/ -150.0, /*output_max*/ 150.0};
   double rate_feedforward = 18.0;
   double lift_rate_m_per_s = 6.0e-3;
   double lower_rate_m_per_s = 8.0e-3;

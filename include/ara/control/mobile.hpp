@@ -91,8 +91,8 @@ struct TrackingParams {
   double speed = 0.05;
   double rate_hz = 100.0;
   double lookahead = 0.03;
-  PidGains distance_pid{.kp = 1.5, .ki = 0.2, .output_min = -0.1, .output_max = 0.1};
-  PidGains heading_pid{.kp = 6.0, .ki = 0.5, .kd = 0.3, .output_min = -2.0, .output_max = 2.0, .derivative_tau = 0.05};
+  PidGains distance_pid{/*kp*/ 1.5, /*ki*/ 0.2, /*kd*/ 0.0, /*output_min*/ -0.1, /*output_max*/ 0.1};
+  PidGains heading_pid{/*kp*/ 6.0, /*ki*/ 0.5, /*kd*/ 0.3, /*output_min*/ -2.0, /*output_max*/ 2.0, /*derivative_tau*/ 0.05};
   double k_x = 2.0;
   double k_y = 1600.0;
   double k_theta = 80.0;

@@ -5,7 +5,7 @@
 // states, and every trajectory it commanded.
 #include <cstdint>
 #include <functional>
-#include <numbers>
+#include <Eigen/Core>  // EIGEN_PI: this header also compiles as C++17 (ros/)
 #include <string>
 #include <vector>
 
@@ -38,7 +38,7 @@ struct JumpExecutionParams {
   /// A and turned half a turn (the arm folded over it). Foot B starts here; the follower (foot A)
   /// ends at the same relative place, T_footB_footA = mobile^-1, whose footprint must lie on the
   /// landing surface (a candidate whose follower cannot get there is rejected before the jump).
-  Eigen::Isometry3d mobile = Eigen::Translation3d(-0.30, 0, 0) * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ());
+  Eigen::Isometry3d mobile = Eigen::Translation3d(-0.30, 0, 0) * Eigen::AngleAxisd(EIGEN_PI, Eigen::Vector3d::UnitZ());
   double footprint_length = 0.28;  // m, along the foot's x: must lie on the surface (centre and corners)
   double footprint_width = 0.24;   // m
   void validate() const;

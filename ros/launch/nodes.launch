@@ -1,0 +1,17 @@
+<!-- Perception and the jump planner alone, for a real robot's camera driver or a bag:
+     roslaunch ara_ros nodes.launch cloud:=/camera/depth/points world:=worlds/two_slabs.yaml -->
+<launch>
+  <arg name="world" default="worlds/two_slabs.yaml"/>
+  <arg name="cloud" default="/camera/depth/points"/>
+  <group ns="ara">
+    <rosparam command="load" file="@ARA_SOURCE_DIR@/config/perception.yaml"/>
+    <rosparam command="load" file="@ARA_SOURCE_DIR@/config/planning.yaml"/>
+    <rosparam command="load" file="@ARA_SOURCE_DIR@/config/camera.yaml"/>
+  </group>
+  <node pkg="ara_ros" type="ara_perception" name="ara_perception" output="screen">
+    <param name="cloud_topic" value="$(arg cloud)"/>
+  </node>
+  <node pkg="ara_ros" type="ara_planner" name="ara_planner" output="screen">
+    <param name="world" value="$(arg world)"/>
+  </node>
+</launch>
