@@ -1,6 +1,8 @@
 <!-- Perception and the jump planner alone, for a real robot's camera driver or a bag:
      roslaunch ara_ros nodes.launch cloud:=/camera/depth/points world:=worlds/two_slabs.yaml -->
 <launch>
+  <!-- the nodes find models/, config/ and worlds/ here (the build tree's links to the sources) -->
+  <env name="ARA_DATA_DIR" value="$(optenv ARA_DATA_DIR @PROJECT_BINARY_DIR@/share/ara)"/>
   <arg name="world" default="worlds/two_slabs.yaml"/>
   <arg name="cloud" default="/camera/depth/points"/>
   <group ns="ara">

@@ -2,6 +2,8 @@
      planner, robot_state_publisher and RViz. roslaunch ara_ros sim.launch [rviz:=false] [world:=...]
      (scripts/ros.sh sets ROS_PACKAGE_PATH). ara's parameters: config/*.yaml under /ara. -->
 <launch>
+  <!-- the nodes find models/, config/ and worlds/ here (the build tree's links to the sources) -->
+  <env name="ARA_DATA_DIR" value="$(optenv ARA_DATA_DIR @PROJECT_BINARY_DIR@/share/ara)"/>
   <arg name="world" default="worlds/two_slabs.yaml"/>
   <arg name="seed" default="1"/>
   <arg name="realtime" default="1.0"/>       <!-- x wall time; 0: as fast as it runs -->

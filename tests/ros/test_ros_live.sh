@@ -10,20 +10,26 @@ port=$((20000 + RANDOM % 20000))
 source "$(dirname "$0")/../../scripts/ros-env.sh" "$build"
 export ROS_MASTER_URI=http://127.0.0.1:$port ROS_HOME=$work/ros_home ROS_LOG_DIR=$work/log
 export ARA_TEST_BAG=$work/mission.bag
-pids=()
+pids=()  # each started with setsid: its own process group, the nodes roslaunch starts included
 cleanup() {
-  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
-  sleep 1
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
+  for p in "${pids[@]}"; do kill -INT -- "-$p" 2>/dev/null || true; done
+  for _ in $(seq 150); do  # roslaunch takes a few seconds to stop its nodes
+    alive=0
+    for p in "${pids[@]}"; do kill -0 -- "-$p" 2>/dev/null && alive=1; done
+    [ $alive -eq 0 ] && break
+    sleep 0.1
+  done
+  for p in "${pids[@]}"; do kill -9 -- "-$p" 2>/dev/null || true; done
+  wait 2>/dev/null
   rm -rf "$work"
 }
 trap cleanup EXIT
-roscore -p "$port" > "$work/roscore.log" 2>&1 &
+setsid roscore -p "$port" > "$work/roscore.log" 2>&1 &
 pids+=($!)
 for _ in $(seq 100); do rosparam get /rosdistro > /dev/null 2>&1 && break; sleep 0.2; done
 rosparam get /rosdistro > /dev/null || { echo "roscore did not start"; cat "$work/roscore.log"; exit 1; }
 # 30 s of robot time at 2x real time: long enough to check the live topics, short enough for CI.
-roslaunch ara_ros sim.launch rviz:=false realtime:=2 max_time:=30 bag:="$ARA_TEST_BAG" > "$work/launch.log" 2>&1 &
+setsid roslaunch ara_ros sim.launch rviz:=false realtime:=2 max_time:=30 bag:="$ARA_TEST_BAG" > "$work/launch.log" 2>&1 &
 pids+=($!)
 if ! "$client"; then
   echo "--- roslaunch log"; tail -50 "$work/launch.log"
