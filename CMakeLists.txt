@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# Libraries without a type (bench/, apps/) are static. Declared here because catkin's CMake configs
+# (ros/) add BUILD_SHARED_LIBS=ON to the cache when no one has.
+set(BUILD_SHARED_LIBS OFF CACHE BOOL "Build the libraries without an explicit type as shared libraries")
 option(ARA_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(ARA_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ARA_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
@@ -51,7 +54,6 @@ find_package(Threads REQUIRED)
 find_package(Torch 1.13 REQUIRED)  # libtorch-dev (CPU): the inspection CNN
 
 include(cmake/ara_module.cmake)
-include(cmake/ara_ros.cmake)  # ROS 1 found or not: ARA_ROS_FOUND
 
 add_subdirectory(src/core)
 add_subdirectory(src/world)
@@ -66,10 +68,8 @@ add_subdirectory(src/hal)
 add_subdirectory(src/sim)
 add_subdirectory(src/mission)
 add_subdirectory(bench)
+add_subdirectory(ros)       # the ROS 1 adapters, when ROS is installed: sets ARA_ROS_FOUND (cmake/ara_ros.cmake)
 add_subdirectory(apps/ara)
-if(ARA_ROS_FOUND)
-  add_subdirectory(ros)
-endif()
 include(cmake/ara_install.cmake)  # the data layout, install rules, the exported package ara::
 
 if(ARA_FUZZ)

@@ -1,5 +1,6 @@
-# ROS 1 (Debian 12's roscpp, rosbag, tf2 and the standard messages; no catkin workspace): found
-# here, before apps/, so that `ara` can record and read bags; ros/ builds the nodes. ARA_ROS: AUTO
+# ROS 1 (Debian 12's roscpp, rosbag, tf2 and the standard messages; no catkin workspace), included by
+# ros/CMakeLists.txt: catkin's CMake configs set BUILD_SHARED_LIBS, an older minimum version and
+# compile definitions for the whole directory, so they are read in ros/'s scope only. ARA_ROS: AUTO
 # builds the adapters when the packages are installed (scripts/install-deps.sh installs them),
 # ON requires them, OFF builds the core alone. The sanitizer and fuzz builds leave ROS out (Debian's
 # ROS libraries are not instrumented).

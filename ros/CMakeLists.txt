@@ -1,6 +1,13 @@
 # The ROS 1 adapters (cmake/ara_ros.cmake found the packages): ara_msgs generated with gencpp, the
 # C++17 bridge libraries and the nodes. ROS 1's headers do not compile as C++20, so everything that
 # includes them is C++17, and sees the core only through headers that compile as both.
+include(${PROJECT_SOURCE_DIR}/cmake/ara_ros.cmake)
+set(ARA_ROS_FOUND ${ARA_ROS_FOUND} PARENT_SCOPE)
+if(NOT ARA_ROS_FOUND)
+  return()
+endif()
+cmake_policy(VERSION 3.22)  # catkin's configs lowered it
+
 set(ARA_ROS_PREFIX ${PROJECT_BINARY_DIR}/ros)   # ROS_PACKAGE_PATH: ara_ros/ and ara_msgs/ (scripts/ros-env.sh)
 set(ARA_MSGS_INCLUDE ${ARA_ROS_PREFIX}/include)
 

@@ -8,9 +8,7 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
-#include <tf2_msgs/TFMessage.h>
+#include <yaml-cpp/yaml.h>
 
 #include "ara/core/data_dir.hpp"
 #include "ara/core/error.hpp"
@@ -21,6 +19,7 @@
 #include "ara_ros/bag_read.hpp"
 #include "ara_ros/bag_record.hpp"
 #include "ara_ros/convert.hpp"
+#include "bag_summary.hpp"
 
 using namespace ara;
 
@@ -200,14 +199,8 @@ TEST(RosBag, RecordsEveryTopicOfAMissionAndReadsItsCloudsBack) {
       }
     }
   }
-  rosbag::Bag bag(path, rosbag::bagmode::Read);
-  std::map<std::string, int> count;
-  std::set<std::string> children, parents;
-  for (const rosbag::MessageInstance& m : rosbag::View(bag)) {
-    ++count[m.getTopic()];
-    if (auto tf = m.instantiate<tf2_msgs::TFMessage>())
-      for (const auto& t : tf->transforms) children.insert(t.child_frame_id), parents.insert(t.header.frame_id);
-  }
+  const BagSummary bag = summarise_bag(path);
+  std::map<std::string, int> count = bag.count;
   for (const char* t : {"/tf", "/joint_states", "/odom", "/ground_truth/odom", "/ara/magnets/a", "/ara/magnets/b"}) EXPECT_EQ(count[t], 10) << t;
   EXPECT_EQ(count["/tf_static"], 1);
   EXPECT_EQ(count["/ara/mission/mode"], 2);  // localise, then mobile
@@ -215,8 +208,8 @@ TEST(RosBag, RecordsEveryTopicOfAMissionAndReadsItsCloudsBack) {
   for (const char* t : {"/camera/depth/points", "/camera/rgb/image_raw", "/camera/rgb/camera_info"}) EXPECT_EQ(count[t], 1) << t;
   EXPECT_EQ(count.count("/clock"), 0u);  // a bag has its own time
   // One tree: every frame but odom has a parent, and odom is the only root.
-  for (const char* f : {"base_link", "link1", "link6", "end_effector", "foot_b", "camera_optical", "magnet_a", "magnet_b"}) EXPECT_TRUE(children.count(f)) << f;
-  for (const auto& p : parents) EXPECT_TRUE(p == "odom" || children.count(p)) << p << " has no parent";
+  for (const char* f : {"base_link", "link1", "link6", "end_effector", "foot_b", "camera_optical", "magnet_a", "magnet_b"}) EXPECT_TRUE(bag.children.count(f)) << f;
+  EXPECT_EQ(bag.roots(), std::set<std::string>{"odom"});
   const auto clouds = ros_bridge::read_clouds(path, "/camera/depth/points");
   ASSERT_EQ(clouds.size(), 1u);
   EXPECT_EQ(clouds[0].frame_id, "camera_optical");
@@ -233,4 +226,22 @@ TEST(RosBag, RecordsEveryTopicOfAMissionAndReadsItsCloudsBack) {
   EXPECT_THROW(ros_bridge::read_clouds(path, "/odom"), core::InputError);
   EXPECT_THROW(ros_bridge::read_clouds(tmp("missing.bag"), "/x"), core::InputError);
   std::filesystem::remove(path);
+}
+
+TEST(RosConfig, RvizShowsTopicsThatTheNodesPublish) {
+  // The saved RViz configuration (ros/rviz/ara.rviz) is YAML, is fixed in odom and names only
+  // topics that ara_perception and ara_mission publish.
+  const YAML::Node rviz = YAML::LoadFile(std::string(ARA_SOURCE_DIR) + "/ros/rviz/ara.rviz");
+  const YAML::Node vm = rviz["Visualization Manager"];
+  EXPECT_EQ(vm["Global Options"]["Fixed Frame"].as<std::string>(), "odom");
+  const std::set<std::string> published = {"/camera/depth/points", "/camera/rgb/image_raw", "/ara/perception/markers", "/ara/decision/candidates",
+                                           "/ara/decision/target", "/odom", "/ground_truth/odom"};
+  int topics = 0;
+  for (const auto& d : vm["Displays"])
+    for (const char* key : {"Topic", "Marker Topic", "Image Topic"})
+      if (d[key]) {
+        EXPECT_TRUE(published.count(d[key].as<std::string>())) << d["Name"].as<std::string>() << ": " << d[key].as<std::string>();
+        ++topics;
+      }
+  EXPECT_EQ(topics, static_cast<int>(published.size()));
 }

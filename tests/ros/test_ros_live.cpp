@@ -10,11 +10,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <ros/ros.h>
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/String.h>
-#include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -26,6 +23,7 @@
 #include "ara_msgs/Decision.h"
 #include "ara_msgs/PlanJump.h"
 #include "ara_ros/convert.hpp"
+#include "bag_summary.hpp"
 
 using namespace ara;
 
@@ -67,9 +65,10 @@ TEST(RosLive, PerceptionNodeAnswersARenderedCloudAsTheLibraryDoes) {
   const ros::Time mark(50000, 123);
   ara_msgs::Decision got;
   bool have = false, have_markers = false;
+  ros::WallTime sent, received;
   visualization_msgs::MarkerArray markers;
   ros::Subscriber s1 = nh.subscribe<ara_msgs::Decision>("/ara/decision", 20, [&](const ara_msgs::Decision::ConstPtr& m) {
-    if (m->header.stamp == mark) got = *m, have = true;
+    if (m->header.stamp == mark && !have) got = *m, have = true, received = ros::WallTime::now();
   });
   ros::Subscriber s2 = nh.subscribe<visualization_msgs::MarkerArray>("/ara/perception/markers", 20, [&](const visualization_msgs::MarkerArray::ConstPtr& m) {
     if (!m->markers.empty() && m->markers.front().header.stamp == mark) markers = *m, have_markers = true;
@@ -82,9 +81,11 @@ TEST(RosLive, PerceptionNodeAnswersARenderedCloudAsTheLibraryDoes) {
   const sensor_msgs::PointCloud2 msg = ros_bridge::to_msg(cloud, h);
   ros::WallTime next = ros::WallTime::now();
   ASSERT_TRUE(spin_until([&] {
-    if (!have && ros::WallTime::now() >= next) pub.publish(msg), next += ros::WallDuration(1.0);  // again, if the node's queue dropped it
+    if (!have && ros::WallTime::now() >= next) sent = ros::WallTime::now(), pub.publish(msg), next += ros::WallDuration(1.0);  // again, if the node's queue dropped it
     return have && have_markers;
   }, 60)) << "no decision for the published cloud";
+  std::printf("[ measure  ] perception node: %.1f ms from publishing a %zu-point cloud to its decision; the node's perception took %.1f ms "
+              "(beside the mission node at 2x real time)\n", 1e3 * (received - sent).toSec(), cloud.size(), got.total_ms);
   EXPECT_EQ(got.status, "inchworm");
   EXPECT_EQ(got.header.frame_id, "base_link");
   ASSERT_TRUE(got.has_target);
@@ -142,20 +143,28 @@ TEST(RosLive, PlannerServicePlansThePapersJumpAndRefusesAnImpossibleOne) {
   EXPECT_NE(off.response.reason.find("not on any member"), std::string::npos) << off.response.reason;
 }
 
-TEST(RosLive, MissionNodePublishesTheRobotAndRecordsABag) {
+/// The mission's live topics, listened to from the start (the mission may end before its test runs).
+struct Listening {
   ros::NodeHandle nh;
   int joint_states = 0;
-  ros::Subscriber js = nh.subscribe<sensor_msgs::JointState>("/joint_states", 50, [&](const sensor_msgs::JointState::ConstPtr& m) {
+  std::string report;
+  ros::Subscriber js = nh.subscribe<sensor_msgs::JointState>("/joint_states", 50, [this](const sensor_msgs::JointState::ConstPtr& m) {
     joint_states += m->name.size() == 6 ? 1 : 0;
   });
-  std::string report;
-  ros::Subscriber rs = nh.subscribe<std_msgs::String>("/ara/mission/report", 1, [&](const std_msgs::String::ConstPtr& m) { report = m->data; });
-  tf2_ros::Buffer buffer;
-  tf2_ros::TransformListener listener(buffer);
+  ros::Subscriber rs = nh.subscribe<std_msgs::String>("/ara/mission/report", 1, [this](const std_msgs::String::ConstPtr& m) { report = m->data; });
+  tf2_ros::Buffer buffer{ros::Duration(3600)};
+  tf2_ros::TransformListener listener{buffer};
+};
+Listening* listening = nullptr;
+
+TEST(RosLive, MissionNodePublishesTheRobotAndRecordsABag) {
+  ASSERT_NE(listening, nullptr);
+  const int& joint_states = listening->joint_states;
+  const std::string& report = listening->report;
   // robot_state_publisher's links and the mission node's odom -> base_link make one tree, live.
   bool tree = false;
   ASSERT_TRUE(spin_until([&] {
-    tree = tree || (buffer.canTransform("odom", "foot_b", ros::Time(0)) && buffer.canTransform("odom", "camera_optical", ros::Time(0)));
+    tree = tree || (listening->buffer.canTransform("odom", "foot_b", ros::Time(0)) && listening->buffer.canTransform("odom", "camera_optical", ros::Time(0)));
     return tree && joint_states > 5;
   }, 120)) << "joint states " << joint_states << ", tree " << tree;
   ASSERT_TRUE(spin_until([&] { return !report.empty(); }, 300)) << "the mission did not end";
@@ -165,14 +174,8 @@ TEST(RosLive, MissionNodePublishesTheRobotAndRecordsABag) {
   EXPECT_GT(sim_time, 1.0);
 
   ASSERT_FALSE(bag_path().empty());
-  rosbag::Bag bag(bag_path(), rosbag::bagmode::Read);
-  std::map<std::string, int> count;
-  std::set<std::string> children, parents;
-  for (const rosbag::MessageInstance& m : rosbag::View(bag)) {
-    ++count[m.getTopic()];
-    if (auto tf = m.instantiate<tf2_msgs::TFMessage>())
-      for (const auto& t : tf->transforms) children.insert(t.child_frame_id), parents.insert(t.header.frame_id);
-  }
+  const BagSummary bag = summarise_bag(bag_path());
+  std::map<std::string, int> count = bag.count;
   for (const char* t : {"/tf", "/tf_static", "/joint_states", "/odom", "/ground_truth/odom", "/ara/magnets/a", "/ara/magnets/b", "/ara/mission/mode",
                         "/ara/mission/events", "/camera/depth/points", "/camera/rgb/image_raw", "/camera/rgb/camera_info"})
     EXPECT_GT(count[t], 0) << t;
@@ -180,12 +183,14 @@ TEST(RosLive, MissionNodePublishesTheRobotAndRecordsABag) {
   EXPECT_NEAR(count["/joint_states"], 50 * sim_time, 3) << sim_time;
   EXPECT_EQ(count["/tf"], count["/joint_states"]);
   EXPECT_EQ(count["/camera/depth/points"], r["frames"].get<int>());
-  for (const char* f : {"base_link", "link1", "link6", "foot_b", "camera_optical", "magnet_a", "magnet_b"}) EXPECT_TRUE(children.count(f)) << f;
-  for (const auto& p : parents) EXPECT_TRUE(p == "odom" || children.count(p)) << p << " has no parent";
+  for (const char* f : {"base_link", "link1", "link6", "foot_b", "camera_optical", "magnet_a", "magnet_b"}) EXPECT_TRUE(bag.children.count(f)) << f;
+  EXPECT_EQ(bag.roots(), std::set<std::string>{"odom"});
 }
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "ara_test_ros_live", ros::init_options::AnonymousName);
+  Listening l;
+  listening = &l;
   return RUN_ALL_TESTS();
 }

@@ -24,6 +24,9 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
+# Both launch files parse and name their nodes (nodes.launch is not started here).
+roslaunch --nodes ara_ros nodes.launch | sort | tr '\n' ' ' | grep -q "/ara_perception /ara_planner" || { echo "nodes.launch does not start ara_perception and ara_planner"; exit 1; }
+roslaunch --nodes ara_ros sim.launch rviz:=true | grep -q /rviz || { echo "sim.launch does not start rviz"; exit 1; }
 setsid roscore -p "$port" > "$work/roscore.log" 2>&1 &
 pids+=($!)
 for _ in $(seq 100); do rosparam get /rosdistro > /dev/null 2>&1 && break; sleep 0.2; done
