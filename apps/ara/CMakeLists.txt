@@ -17,10 +17,10 @@ target_link_libraries(ara-inspection PRIVATE ara_program ara_cli ara::inspection
 target_include_directories(ara-inspection SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 set_target_properties(ara ara-inspection PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-add_dependencies(ara ara-inspection)
+add_dependencies(ara ara-inspection)  # ara runs it for the inspection verbs
 if(ARA_ROS_FOUND)  # ara perceive --bag, ara mission --bag (ros/: C++17 behind headers without ROS)
   target_link_libraries(ara PRIVATE ara_ros_convert)
   target_link_libraries(ara-inspection PRIVATE ara_ros_bridge)
   target_compile_definitions(ara PRIVATE ARA_WITH_ROS=1)
   target_compile_definitions(ara-inspection PRIVATE ARA_WITH_ROS=1)
-endif()  # ara runs it for the inspection verbs
+endif()

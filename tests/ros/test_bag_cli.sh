@@ -11,6 +11,11 @@ check() { if eval "$2"; then echo "ok: $1"; else echo "FAIL: $1"; fail=1; fi; }
 "$ara" --json mission --world worlds/two_slabs.yaml --max-time 20 --out "$work/m" --bag "$work/m.bag" > "$work/mission.json" 2> "$work/mission.err"
 check "mission --bag ran" '[ -s "$work/m.bag" ] && jq -e ".sim_time_s > 19" "$work/mission.json" > /dev/null'
 frames=$(jq .frames "$work/mission.json")
+# Recording watches and changes nothing: the same mission without --bag gives the same report.
+"$ara" --json mission --world worlds/two_slabs.yaml --max-time 20 --out "$work/m0" > "$work/plain.json" 2> /dev/null
+same='del(.wall_time_s, .realtime_factor, .wall_ms_by_part)'
+check "the report with --bag is the report without it (wall times aside)" 'jq -e ".sim_time_s > 19" "$work/plain.json" > /dev/null && [ "$(jq -cS "$same" "$work/mission.json")" = "$(jq -cS "$same" "$work/plain.json")" ]'
+
 "$ara" --json perceive --bag "$work/m.bag" --topic /camera/depth/points > "$work/p.json" 2> "$work/p.err"
 check "perceive --bag decided on every recorded frame ($frames)" '[ "$(jq .clouds "$work/p.json")" = "$frames" ] && [ "$frames" -gt 0 ]'
 check "the first frames, on the floor slab, are mobile" '[ "$(jq -r ".frames[0].decision" "$work/p.json")" = mobile ]'
