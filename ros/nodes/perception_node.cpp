@@ -1,9 +1,13 @@
 // ara_perception: sensor_msgs/PointCloud2 in (the camera's optical frame) -> the switching decision
 // out (ara_msgs/Decision, the target as PoseStamped, the candidates as PoseArray, in base_link)
 // and the paper's Fig. 11/12 as a MarkerArray. A thin wrapper over perception::SwitchingPerception.
+// The camera's mount comes from tf (base_frame <- the cloud's frame, as a camera driver and
+// robot_state_publisher give it), or with ~extrinsics:=robot_yaml from config/robot.yaml.
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
 
 #include "ara/core/error.hpp"
 #include "ara_ros/convert.hpp"
@@ -14,9 +18,14 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "ara_perception");
   ros::NodeHandle nh, pnh("~");
   const ros_bridge::NodeConfig cfg = ros_bridge::node_config_or_exit(nh);
-  // The camera's mount on foot A (robot.yaml's camera_mount; the URDF's camera_optical is the same).
-  const Eigen::Isometry3d T_base_camera = cfg.facts.T_base_camera;
   const std::string base_frame = pnh.param<std::string>("base_frame", "base_link");
+  const std::string extrinsics = pnh.param<std::string>("extrinsics", "tf");
+  if (extrinsics != "tf" && extrinsics != "robot_yaml") {
+    ROS_FATAL("ara_perception: ~extrinsics is '%s': give tf or robot_yaml", extrinsics.c_str());
+    return 2;
+  }
+  tf2_ros::Buffer tf_buffer;
+  tf2_ros::TransformListener tf_listener(tf_buffer);
   perception::SwitchingPerception perception(cfg.perception);
 
   ros::Publisher decision_pub = nh.advertise<ara_msgs::Decision>("/ara/decision", 5);
@@ -29,8 +38,21 @@ int main(int argc, char** argv) {
     h.frame_id = base_frame;
     h.seq = msg->header.seq;
     core::Cloud cloud;
+    Eigen::Isometry3d T_base_camera = cfg.facts.T_base_camera;  // robot.yaml's camera_mount (the URDF's camera_optical)
     try {
       cloud = ros_bridge::from_msg(*msg);
+      if (extrinsics == "tf") {
+        std::string why;
+        // No waiting: under /clock a timeout would never end once the clock stops. A cloud whose
+        // frame tf does not know yet is answered invalid_message (a driver's next one will do).
+        if (!tf_buffer.canTransform(base_frame, msg->header.frame_id, msg->header.stamp, &why))
+          throw core::InputError("no transform " + base_frame + " <- '" + msg->header.frame_id + "' at the cloud's stamp: " + why);
+        const geometry_msgs::TransformStamped t = tf_buffer.lookupTransform(base_frame, msg->header.frame_id, msg->header.stamp);
+        geometry_msgs::Pose p;
+        p.position.x = t.transform.translation.x, p.position.y = t.transform.translation.y, p.position.z = t.transform.translation.z;
+        p.orientation = t.transform.rotation;
+        T_base_camera = ros_bridge::from_pose(p);
+      }
     } catch (const core::InputError& e) {
       ROS_ERROR("ara_perception: %s", e.what());
       ara_msgs::Decision d;

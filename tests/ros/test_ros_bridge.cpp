@@ -138,6 +138,25 @@ TEST(RosConvert, UrdfTreeComposesToTheKinematicsChain) {
   EXPECT_THROW(ros_bridge::UrdfTree("/nonexistent.urdf"), core::InputError);
 }
 
+TEST(RosConvert, TheUrdfsCameraIsRobotYamlsCameraMount) {
+  // ara_perception takes the mount from tf (robot_state_publisher's, from the URDF) and ara from
+  // robot.yaml: the two files must agree.
+  const core::RobotFacts facts = core::load_robot_facts(core::data_path("config/robot.yaml"));
+  bool found = false;
+  for (const auto& t : ros_bridge::UrdfTree(core::data_path("models/ara.urdf")).fixed(ros_bridge::stamp(1)))
+    if (t.child_frame_id == "camera_optical") {
+      found = true;
+      EXPECT_EQ(t.header.frame_id, "base_link");
+      geometry_msgs::Pose p;
+      p.position.x = t.transform.translation.x, p.position.y = t.transform.translation.y, p.position.z = t.transform.translation.z;
+      p.orientation = t.transform.rotation;
+      const Eigen::Isometry3d T = ros_bridge::from_pose(p);
+      EXPECT_LT((T.translation() - facts.T_base_camera.translation()).norm(), 1e-9);
+      EXPECT_LT(Eigen::AngleAxisd(T.linear().transpose() * facts.T_base_camera.linear()).angle(), 1e-6);
+    }
+  EXPECT_TRUE(found);
+}
+
 TEST(RosConvert, DecisionAndMarkersOfARenderedWall) {
   // The paper's experiment: on the floor slab 0.52 m before the wall, the decision is inch-worm with
   // its landing on the wall; the message and the markers say the same as the library.

@@ -68,10 +68,11 @@ TEST(RosLive, PerceptionNodeAnswersARenderedCloudAsTheLibraryDoes) {
   ros::WallTime sent, received;
   visualization_msgs::MarkerArray markers;
   ros::Subscriber s1 = nh.subscribe<ara_msgs::Decision>("/ara/decision", 20, [&](const ara_msgs::Decision::ConstPtr& m) {
-    if (m->header.stamp == mark && !have) got = *m, have = true, received = ros::WallTime::now();
+    // Until robot_state_publisher's /tf_static reaches the node, it cannot place the camera: again.
+    if (m->header.stamp == mark && !have && m->status != "invalid_message") got = *m, have = true, received = ros::WallTime::now();
   });
   ros::Subscriber s2 = nh.subscribe<visualization_msgs::MarkerArray>("/ara/perception/markers", 20, [&](const visualization_msgs::MarkerArray::ConstPtr& m) {
-    if (!m->markers.empty() && m->markers.front().header.stamp == mark) markers = *m, have_markers = true;
+    if (!m->markers.empty() && m->markers.front().header.stamp == mark && !have_markers) markers = *m, have_markers = true;
   });
   ros::Publisher pub = nh.advertise<sensor_msgs::PointCloud2>("/camera/depth/points", 1);
   ASSERT_TRUE(spin_until([&] { return pub.getNumSubscribers() > 0 && s1.getNumPublishers() > 0; }, 60)) << "no ara_perception node";
@@ -94,6 +95,25 @@ TEST(RosLive, PerceptionNodeAnswersARenderedCloudAsTheLibraryDoes) {
   std::set<std::string> ns;
   for (const auto& m : markers.markers) ns.insert(m.ns);
   for (const char* n : {"planes", "boundary", "footprints"}) EXPECT_TRUE(ns.count(n)) << n;
+
+  // A cloud in a frame that tf does not know: no decision on a guessed mount, but the reason.
+  ara_msgs::Decision refused;
+  bool have_refused = false;
+  const ros::Time mark2(50001, 7);
+  ros::Subscriber s3 = nh.subscribe<ara_msgs::Decision>("/ara/decision", 20, [&](const ara_msgs::Decision::ConstPtr& m) {
+    if (m->header.stamp == mark2) refused = *m, have_refused = true;
+  });
+  sensor_msgs::PointCloud2 lost = msg;
+  lost.header.stamp = mark2;
+  lost.header.frame_id = "nowhere";
+  next = ros::WallTime::now();
+  ASSERT_TRUE(spin_until([&] {
+    if (!have_refused && ros::WallTime::now() >= next) pub.publish(lost), next += ros::WallDuration(2.0);
+    return have_refused;
+  }, 60)) << "no answer for a cloud in an unknown frame";
+  EXPECT_EQ(refused.status, "invalid_message");
+  EXPECT_EQ(refused.mode, "none");
+  EXPECT_NE(refused.reason.find("nowhere"), std::string::npos) << refused.reason;
 }
 
 TEST(RosLive, PlannerServicePlansThePapersJumpAndRefusesAnImpossibleOne) {
