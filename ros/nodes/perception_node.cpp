@@ -47,11 +47,7 @@ int main(int argc, char** argv) {
         // frame tf does not know yet is answered invalid_message (a driver's next one will do).
         if (!tf_buffer.canTransform(base_frame, msg->header.frame_id, msg->header.stamp, &why))
           throw core::InputError("no transform " + base_frame + " <- '" + msg->header.frame_id + "' at the cloud's stamp: " + why);
-        const geometry_msgs::TransformStamped t = tf_buffer.lookupTransform(base_frame, msg->header.frame_id, msg->header.stamp);
-        geometry_msgs::Pose p;
-        p.position.x = t.transform.translation.x, p.position.y = t.transform.translation.y, p.position.z = t.transform.translation.z;
-        p.orientation = t.transform.rotation;
-        T_base_camera = ros_bridge::from_pose(p);
+        T_base_camera = ros_bridge::from_transform(tf_buffer.lookupTransform(base_frame, msg->header.frame_id, msg->header.stamp));
       }
     } catch (const core::InputError& e) {
       ROS_ERROR("ara_perception: %s", e.what());

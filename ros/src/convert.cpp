@@ -115,6 +115,13 @@ geometry_msgs::TransformStamped to_transform(const Eigen::Isometry3d& T, const r
   return m;
 }
 
+Eigen::Isometry3d from_transform(const geometry_msgs::TransformStamped& t) {
+  geometry_msgs::Pose p;
+  p.position.x = t.transform.translation.x, p.position.y = t.transform.translation.y, p.position.z = t.transform.translation.z;
+  p.orientation = t.transform.rotation;
+  return from_pose(p);
+}
+
 struct UrdfTree::Joint {
   std::string name, parent, child;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();

@@ -118,13 +118,7 @@ TEST(RosConvert, UrdfTreeComposesToTheKinematicsChain) {
     for (int i = 0; i < 6; ++i) q[i] = 0.3 * std::sin(1.7 * trial + i);
     std::map<std::string, std::pair<std::string, Eigen::Isometry3d>> parent;
     for (const auto& list : {tree.moving(q, ros_bridge::stamp(1)), tree.fixed(ros_bridge::stamp(1))})
-      for (const auto& t : list) {
-        const auto& r = t.transform.rotation;
-        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-        T.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).toRotationMatrix();
-        T.translation() = Eigen::Vector3d(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z);
-        parent[t.child_frame_id] = {t.header.frame_id, T};
-      }
+      for (const auto& t : list) parent[t.child_frame_id] = {t.header.frame_id, ros_bridge::from_transform(t)};
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     for (std::string link = "foot_b"; link != "base_link";) {
       ASSERT_TRUE(parent.count(link)) << link << " is not connected to base_link";
@@ -147,10 +141,7 @@ TEST(RosConvert, TheUrdfsCameraIsRobotYamlsCameraMount) {
     if (t.child_frame_id == "camera_optical") {
       found = true;
       EXPECT_EQ(t.header.frame_id, "base_link");
-      geometry_msgs::Pose p;
-      p.position.x = t.transform.translation.x, p.position.y = t.transform.translation.y, p.position.z = t.transform.translation.z;
-      p.orientation = t.transform.rotation;
-      const Eigen::Isometry3d T = ros_bridge::from_pose(p);
+      const Eigen::Isometry3d T = ros_bridge::from_transform(t);
       EXPECT_LT((T.translation() - facts.T_base_camera.translation()).norm(), 1e-9);
       EXPECT_LT(Eigen::AngleAxisd(T.linear().transpose() * facts.T_base_camera.linear()).angle(), 1e-6);
     }

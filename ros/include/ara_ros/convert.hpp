@@ -35,6 +35,8 @@ sensor_msgs::Image to_msg(const core::RgbImage& image, const std_msgs::Header& h
 geometry_msgs::Pose to_pose(const Eigen::Isometry3d& T);
 /// Throws InputError on a non-finite pose or a quaternion far from unit length.
 Eigen::Isometry3d from_pose(const geometry_msgs::Pose& pose);
+/// T_parent_child of a transform message; throws InputError as from_pose does.
+Eigen::Isometry3d from_transform(const geometry_msgs::TransformStamped& t);
 geometry_msgs::TransformStamped to_transform(const Eigen::Isometry3d& T_parent_child, const ros::Time& t, const std::string& parent,
                                              const std::string& child);
 
