@@ -4,7 +4,7 @@ mission:  # the autonomous mission (Fig. 1)
   executive:  # the mission's executive
     control_rate_hz: 50                   # [Hz] wheel and odometry loop
     frame_every_m: 0.04                   # [m] of travel between camera frames while driving
-    reach_m: 0.36                         # [m] the robot drives on until the landing is this far ahead of foot A (the paper's jump: 0.35)
+    reach_m: 0.36                         # [m] the nominal stance before a jump: the best landing this far ahead of foot A (the paper's jump: 0.35); the stance search goes back from there until enough landings are within reach
     edge_clearance_m: 0.02                # [m] a lane ends this far before the drawn face's edge (plus the foot)
     settle_s: 1                           # [s] at the start, for the magnets to reach their modes
     magnet_timeout_s: 3                   # [s] for an array to report the commanded mode
@@ -33,7 +33,10 @@ mission:  # the autonomous mission (Fig. 1)
     turn_frame_rad: 0.35                  # a frame every this much turn
     turn_timeout_s: 60                    # [s] per turn
     turn_position_sigma_m: 0.01           # [m] of foot A's position set from a turn's geometry
-    max_candidates: 40                    # landings handed to the landing choice, best first
+    max_candidates: 40                    # landings handed to the landing choice: those within the arm's reach first, each group best first
+    reach_ik_attempts: 20                 # IK restarts of the reach check (landing and stand-off within the joint limits) that orders the landings and chooses the stance
+    stance_step_m: 0.02                   # [m] where foot A stops before a jump: searched in these steps along the lane that is left
+    min_reachable: 6                      # the stance nearest to reach_m from the best landing that has at least this many landings within reach
     max_jumps: 8                          # jumps at most in one mission
     max_sim_time_s: 900                   # [s] of robot time: the outer safety net (status aborted)
   drawing:  # the structure's drawing

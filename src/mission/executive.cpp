@@ -133,6 +133,9 @@ void MissionParams::validate() const {
   core::require_positive("mission.level_tolerance_m", level_tolerance_m);
   core::require_non_negative("mission.drawn_margin_m", drawn_margin_m);
   core::require_in_range("mission.max_candidates", max_candidates, 1, 10000);
+  core::require_in_range("mission.reach_ik_attempts", reach_ik_attempts, 1, 10000);
+  core::require_positive("mission.stance_step_m", stance_step_m);
+  core::require_in_range("mission.min_reachable", min_reachable, 1, 10000);
   core::require_in_range("mission.max_jumps", max_jumps, 0, 1000);
   core::require_positive("mission.max_sim_time_s", max_sim_time_s);
   if (camera.width % 2 || camera.height % 2) throw core::ParameterError(fmt::format("mission.camera: the image size {}x{} must be even (the CNN sees it halved)", camera.width, camera.height));
@@ -153,14 +156,49 @@ struct Executive::Impl {
   bool have_decision = false;
   std::vector<Eigen::Isometry3d> member_inverse;
   std::string candidate_note;  // what the last landing_candidates() call found and why it dropped them
+  kinematics::IkSolver reach_ik;     // foot A standing, reach_ik_attempts restarts: the reach check
+  kinematics::JointVector mobile_q;  // the arm's angles in the mobile configuration: the reach check's first seed
+  double reach_radius = 0.0;         // m, no foot B pose farther from foot A is within the arm's reach
 
   Impl(Executive& e, hal::Robot b, const kinematics::RobotModel& r, MissionParams params, const inspection::Segmenter* s,
        const Eigen::Isometry3d& start)
-      : ex(e), body(b), robot(r), p(std::move(params)), segmenter(s), perception(p.perception), odometry(p.drive, {}) {
+      : ex(e),
+        body(b),
+        robot(r),
+        p(std::move(params)),
+        segmenter(s),
+        perception(p.perception),
+        odometry(p.drive, {}),
+        reach_ik(r.a_to_b, reach_ik_params(p)),
+        mobile_q(planning::mobile_configuration(r, p.jump)),
+        reach_radius(reach_radius_of(r.a_to_b)) {
     if (!body.clock || !body.drive || !body.imu || !body.magnets || !body.arm || !body.camera)
       throw core::InputError("mission: the robot's body lacks a part (clock, drive, imu, magnets, arm and camera are all needed)");
     rebase(start);
     for (const auto& m : ex.drawing_.members) member_inverse.push_back(m.T_world_member.inverse());
+  }
+
+  static kinematics::IkParams reach_ik_params(const MissionParams& p) {
+    kinematics::IkParams k;
+    k.max_attempts = p.reach_ik_attempts;
+    k.seed = p.seed;
+    return k;
+  }
+  // The farthest foot B gets from foot A over 4096 seeded joint vectors within the limits, plus 10 %
+  // and 2 cm: only a quick bound in front of the IK (a pose beyond it cannot be reached).
+  static double reach_radius_of(const kinematics::SerialChain& chain) {
+    const kinematics::JointVector lo = chain.lower(), hi = chain.upper();
+    std::uint64_t state = 0x9e3779b97f4a7c15ULL;
+    double r = 0.0;
+    for (int i = 0; i < 4096; ++i) {
+      kinematics::JointVector q;
+      for (int j = 0; j < q.size(); ++j) {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        q[j] = lo[j] + (hi[j] - lo[j]) * static_cast<double>(state >> 11) * 0x1.0p-53;
+      }
+      r = std::max(r, chain.forward(q).translation().norm());
+    }
+    return 1.1 * r + 0.02;
   }
 
   MissionReport& report() { return ex.report_; }
@@ -494,8 +532,7 @@ struct Executive::Impl {
                                  plane ? "" : "; its plane is not in view");
     std::vector<planning::LandingCandidate> out;
     for (const auto* list : {&from_perception, &from_drawing})
-      for (const auto& c : *list)
-        if (static_cast<int>(out.size()) < p.max_candidates) out.push_back({c.T_world_b, ex.drawing_.members[target].name});
+      for (const auto& c : *list) out.push_back({c.T_world_b, ex.drawing_.members[target].name});
     return out;
   }
 
@@ -609,6 +646,66 @@ struct Executive::Impl {
       return true;
     }
     return false;
+  }
+
+  // ---- reach: which landings foot B can get to from where foot A stands ----
+  // The landing choice's screen without its collision check: foot B's pose and its stand-off each
+  // solved within the joint limits (reach_ik_attempts restarts, seeded: the same answer at any load).
+  bool within_reach(const Eigen::Isometry3d& T_world_a, const Eigen::Isometry3d& T_world_b) const {
+    const Eigen::Isometry3d T = T_world_a.inverse() * T_world_b;
+    if (T.translation().norm() > reach_radius) return false;
+    const kinematics::IkResult at = reach_ik.solve(T, mobile_q);
+    if (at.status != kinematics::IkStatus::ok) return false;
+    const Eigen::Isometry3d standoff = T * Eigen::Translation3d(0, 0, p.jump.landing.plan.standoff);
+    return reach_ik.solve(standoff, at.q).status == kinematics::IkStatus::ok;
+  }
+  // How many of the landings (up to `enough`) are within reach from foot A at T_world_a.
+  int count_within_reach(const Eigen::Isometry3d& T_world_a, const std::vector<planning::LandingCandidate>& landings, int enough) const {
+    int n = 0;
+    for (const auto& l : landings)
+      if (n < enough && within_reach(T_world_a, l.pose)) ++n;
+    return n;
+  }
+  // The landings for the landing choice: those within reach from where foot A stands now first, each
+  // group in its order (best first), max_candidates in all. The choice screens and plans them in turn;
+  // without this a list of the best landings may hold none that the arm can reach.
+  std::vector<planning::LandingCandidate> reachable_first(const std::vector<planning::LandingCandidate>& landings, int& reachable) const {
+    const Eigen::Isometry3d T = estimate();
+    std::vector<planning::LandingCandidate> in, out;
+    for (const auto& l : landings) {
+      if (static_cast<int>(in.size()) >= p.max_candidates) break;
+      (within_reach(T, l.pose) ? in : out).push_back(l);
+    }
+    reachable = static_cast<int>(in.size());
+    for (const auto& l : out)
+      if (static_cast<int>(in.size()) < p.max_candidates) in.push_back(l);
+    return in;
+  }
+  // How far foot A drives on along its heading before the jump: of the stances every stance_step_m
+  // over the lane that is left, the nearest to where the best landing is reach_m ahead from which at
+  // least min_reachable landings are within reach; failing that, the one with the most.
+  double choose_stance(int member, const std::vector<planning::LandingCandidate>& landings) {
+    const Eigen::Isometry3d T0 = estimate();
+    const double room = lane_length(member);
+    const double ahead = (T0.inverse() * landings.front().pose).translation().x();
+    const double nominal = ahead > p.reach_m + 0.01 ? std::clamp(ahead - p.reach_m, 0.0, room) : 0.0;
+    // No farther on than one step past the nominal stance: closer, the camera no longer sees the
+    // target's plane for the fresh frame before the jump.
+    const double farthest = std::min(room, nominal + p.stance_step_m);
+    std::vector<double> stances{nominal};
+    for (double d = 0.0; d <= farthest + 1e-9; d += p.stance_step_m)
+      if (std::abs(d - nominal) > 0.5 * p.stance_step_m) stances.push_back(d);
+    std::stable_sort(stances.begin() + 1, stances.end(), [&](double a, double b) { return std::abs(a - nominal) < std::abs(b - nominal); });
+    double best = nominal;
+    int best_n = -1;
+    for (double d : stances) {
+      const int n = count_within_reach(T0 * Eigen::Translation3d(d, 0, 0), landings, p.min_reachable);
+      if (n > best_n) best = d, best_n = n;
+      if (n >= p.min_reachable) break;
+    }
+    event(fmt::format("stance: {:.2f} m on (the best landing {:.2f} m ahead; {}{} within reach from there)", best, ahead,
+                      best_n >= p.min_reachable ? "at least " : "", best_n));
+    return best;
   }
 
   // ---- mobile: one straight lane along the heading, to the drawn face's end or the perceived edge ----
@@ -849,11 +946,11 @@ struct Executive::Impl {
         report().reason = "no landing in view on any unvisited member of the route (" + unseen + ")";
         return end(MissionStatus::stuck);
       }
-      // The landings seen from here, kept in the world; then closer, until the best is within reach
-      // (the camera, looking down ahead, cannot see a landing that close).
+      // The landings seen from here, kept in the world; then closer, to a stance from which they are
+      // within reach (the camera, looking down ahead, cannot see a landing that close).
       {
-        const double ahead = (estimate().inverse() * found.front().pose).translation().x();
-        if (ahead > p.reach_m + 0.01 && !drive_straight(current, ahead - p.reach_m, false, "approach")) break;
+        const double d = choose_stance(current, found);
+        if (d > 0.01 && !drive_straight(current, d, false, "approach")) break;
       }
       if (!survey(current)) break;
       enter(Mode::perceive, fmt::format("within reach of '{}': a fresh frame of its plane", ex.drawing_.members[target].name));
@@ -864,6 +961,9 @@ struct Executive::Impl {
         report().reason = fmt::format("'{}' is not in view within reach: no jump on landings seen before", ex.drawing_.members[target].name);
         return end(MissionStatus::stuck);
       }
+      int reachable = 0;
+      found = reachable_first(found, reachable);
+      event(fmt::format("{} of the {} landings handed to the landing choice are within reach from here", reachable, found.size()));
       if (!jump(current, target, found)) {
         if (faulted || !alive) break;
         report().reason = report().jumps.back().reason;

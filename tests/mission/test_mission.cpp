@@ -288,6 +288,28 @@ TEST(Mission, NoJumpOnLandingsSeenBeforeTheSurvey) {
   }
 }
 
+// The landings handed to the landing choice are those within the arm's reach first, and foot A
+// stops where enough of them are. Generated seed 12: the 40 landings that take the follower
+// farthest were all out of reach (J1, J3, J4 beyond their limits) from where the robot stopped
+// 0.36 m before the best one, and the mission ended stuck; the arm reaches a wall in a band of
+// heights only (docs/mission.md).
+TEST(Mission, StanceAndLandingsWithinTheArmsReach) {
+  bench::MissionRunOptions o;
+  o.seed = 12;
+  const bench::MissionRun r = bench::run_mission(bench::generated_world(12), robot(), facts(), nullptr, o);
+  const nlohmann::json& j = r.report;
+  EXPECT_FALSE(j["fell"].get<bool>()) << j["reason"];
+  EXPECT_EQ(j["status"], "completed") << j["reason"];
+  int stances = 0, reachable = -1;
+  for (const auto& e : j["events"]) {
+    const std::string what = e["what"].get<std::string>();
+    stances += what.rfind("stance: ", 0) == 0;
+    if (what.find("landings handed to the landing choice are within reach") != std::string::npos) reachable = std::stoi(what);
+  }
+  EXPECT_EQ(stances, 1);
+  EXPECT_GE(reachable, 6);
+}
+
 TEST(Mission, BadParametersThrow) {
   mission::MissionParams p;
   p.control_rate_hz = 0;

@@ -81,6 +81,9 @@ struct MissionParams {
   double turn_timeout_s = 60;
   double turn_position_sigma_m = 0.01;
   int max_candidates = 40;
+  int reach_ik_attempts = 20;
+  double stance_step_m = 0.02;
+  int min_reachable = 6;
   int max_jumps = 8;
   double max_sim_time_s = 900.0;
   std::uint64_t seed = 1;  // the planners' (the run's --seed; not in visit())
@@ -89,7 +92,7 @@ struct MissionParams {
   void visit(V& v) {
     ARA_PARAM(v, control_rate_hz, "Hz", "wheel and odometry loop");
     ARA_PARAM(v, frame_every_m, "m", "of travel between camera frames while driving");
-    ARA_PARAM(v, reach_m, "m", "the robot drives on until the landing is this far ahead of foot A (the paper's jump: 0.35)");
+    ARA_PARAM(v, reach_m, "m", "the nominal stance before a jump: the best landing this far ahead of foot A (the paper's jump: 0.35); the stance search goes back from there until enough landings are within reach");
     ARA_PARAM(v, edge_clearance_m, "m", "a lane ends this far before the drawn face's edge (plus the foot)");
     ARA_PARAM(v, settle_s, "s", "at the start, for the magnets to reach their modes");
     ARA_PARAM(v, magnet_timeout_s, "s", "for an array to report the commanded mode");
@@ -118,7 +121,10 @@ struct MissionParams {
     ARA_PARAM(v, turn_frame_rad, "", "a frame every this much turn");
     ARA_PARAM(v, turn_timeout_s, "s", "per turn");
     ARA_PARAM(v, turn_position_sigma_m, "m", "of foot A's position set from a turn's geometry");
-    ARA_PARAM(v, max_candidates, "", "landings handed to the landing choice, best first");
+    ARA_PARAM(v, max_candidates, "", "landings handed to the landing choice: those within the arm's reach first, each group best first");
+    ARA_PARAM(v, reach_ik_attempts, "", "IK restarts of the reach check (landing and stand-off within the joint limits) that orders the landings and chooses the stance");
+    ARA_PARAM(v, stance_step_m, "m", "where foot A stops before a jump: searched in these steps along the lane that is left");
+    ARA_PARAM(v, min_reachable, "", "the stance nearest to reach_m from the best landing that has at least this many landings within reach");
     ARA_PARAM(v, max_jumps, "", "jumps at most in one mission");
     ARA_PARAM(v, max_sim_time_s, "s", "of robot time: the outer safety net (status aborted)");
   }
