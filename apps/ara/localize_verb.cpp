@@ -12,28 +12,41 @@ namespace ara::app {
 
 void add_localize_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   struct Args {
-    std::string image, map;
+    std::string image, map, camera_info;
     std::vector<double> intrinsics, extrinsics;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("localize", "base pose in the world from ArUco markers on the standing surface");
   cmd->add_option("image", a->image, "colour image (PNG/JPEG)")->required();
-  cmd->add_option("--intrinsics", a->intrinsics, "fx fy cx cy (px)")->expected(4)->required()->type_name("FX FY CX CY");
+  CLI::Option* intrinsics = cmd->add_option("--intrinsics", a->intrinsics, "fx fy cx cy (px) of an ideal pinhole camera")->expected(4)->type_name("FX FY CX CY");
+  CLI::Option* info = cmd->add_option("--camera-info", a->camera_info, "the camera's calibration with its distortion: a ROS camera_info YAML or an OpenCV calibration YAML")
+                          ->check(CLI::ExistingFile);
+  intrinsics->excludes(info);
+  info->excludes(intrinsics);
   cmd->add_option("--map", a->map, "marker map (YAML)")->required();
   add_pose_option(*cmd, "--extrinsics", a->extrinsics, "T_base_camera of the optical frame")->required();
   cmd->callback([a, &out, &run] {
     run = [a, &out] {
+      if (a->intrinsics.empty() == a->camera_info.empty()) throw core::InputError("localize: give --intrinsics or --camera-info");
       const core::RgbImage image = core::read_rgb(a->image);
-      core::CameraIntrinsics K;
-      K.width = image.width, K.height = image.height;
-      K.fx = a->intrinsics[0], K.fy = a->intrinsics[1], K.cx = a->intrinsics[2], K.cy = a->intrinsics[3];
-      try {
-        K.validate();
-      } catch (const core::ParameterError& e) {
-        throw core::InputError(fmt::format("--intrinsics: {}", e.what()));
+      localization::CameraCalibration camera;
+      if (!a->camera_info.empty()) {
+        camera = localization::load_camera_calibration(a->camera_info);
+      } else {
+        core::CameraIntrinsics& K = camera.intrinsics;
+        K.width = image.width, K.height = image.height;
+        K.fx = a->intrinsics[0], K.fy = a->intrinsics[1], K.cx = a->intrinsics[2], K.cy = a->intrinsics[3];
+        try {
+          K.validate();
+        } catch (const core::ParameterError& e) {
+          throw core::InputError(fmt::format("--intrinsics: {}", e.what()));
+        }
       }
+      if (camera.intrinsics.width != image.width || camera.intrinsics.height != image.height)
+        throw core::InputError(fmt::format("localize: {} is {}x{} but {} calibrates a {}x{} camera", a->image, image.width, image.height,
+                                           a->camera_info, camera.intrinsics.width, camera.intrinsics.height));
       const localization::MarkerMap map = localization::load_marker_map(a->map);
-      const localization::Localization loc = localization::localize(image, K, map, core::pose_from_7(a->extrinsics), config().localization);
+      const localization::Localization loc = localization::localize(image, camera, map, core::pose_from_7(a->extrinsics), config().localization);
       nlohmann::json markers = nlohmann::json::array();
       std::string human = fmt::format("{}\n", localization::to_string(loc.status));
       for (const auto& m : loc.markers) {

@@ -93,8 +93,16 @@ double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 Localization localize(const core::RgbImage& image, const core::CameraIntrinsics& K, const MarkerMap& map,
                       const Eigen::Isometry3d& T_base_camera, const LocalizerParams& params) {
+  CameraCalibration pinhole;
+  pinhole.intrinsics = K;
+  return localize(image, pinhole, map, T_base_camera, params);
+}
+
+Localization localize(const core::RgbImage& image, const CameraCalibration& calibration, const MarkerMap& map,
+                      const Eigen::Isometry3d& T_base_camera, const LocalizerParams& params) {
   params.validate();
-  K.validate();
+  calibration.validate();
+  const core::CameraIntrinsics& K = calibration.intrinsics;
   if (!T_base_camera.matrix().allFinite()) throw core::InputError("localize: extrinsics T_base_camera are not finite");
   if (image.width != K.width || image.height != K.height)
     throw core::InputError(fmt::format("localize: the image is {}x{} but the intrinsics are for {}x{}", image.width, image.height,
@@ -104,7 +112,7 @@ Localization localize(const core::RgbImage& image, const core::CameraIntrinsics&
   cv::Mat gray;
   cv::cvtColor(rgb, gray, cv::COLOR_RGB2GRAY);
   const cv::Matx33d camera(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);
-  const cv::Mat no_distortion = cv::Mat::zeros(1, 5, CV_64F);
+  const cv::Mat distortion = calibration.distortion.empty() ? cv::Mat::zeros(1, 5, CV_64F) : cv::Mat(calibration.distortion, true).reshape(1, 1);
   auto detector = cv::aruco::DetectorParameters::create();
   detector->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
   // The standing surface's normal, seen from the camera: the prior that resolves the planar flip.
@@ -153,7 +161,7 @@ Localization localize(const core::RgbImage& image, const core::CameraIntrinsics&
       std::vector<cv::Point2d> img(corners[i].begin(), corners[i].end());
       std::vector<cv::Mat> rvecs, tvecs;
       std::vector<double> errors;
-      cv::solvePnPGeneric(marker_corners(known->size), img, camera, no_distortion, rvecs, tvecs, false, cv::SOLVEPNP_IPPE_SQUARE,
+      cv::solvePnPGeneric(marker_corners(known->size), img, camera, distortion, rvecs, tvecs, false, cv::SOLVEPNP_IPPE_SQUARE,
                           cv::noArray(), cv::noArray(), errors);
       int chosen = -1;
       double chosen_angle = 1e9;
@@ -206,17 +214,20 @@ Localization localize(const core::RgbImage& image, const core::CameraIntrinsics&
       tvec.at<double>(r) = T_camera_world.translation()[r];
     }
     cv::Rodrigues(R, rvec);
-    cv::solvePnP(world_points, image_points, camera, no_distortion, rvec, tvec, true, cv::SOLVEPNP_ITERATIVE);
+    cv::solvePnP(world_points, image_points, camera, distortion, rvec, tvec, true, cv::SOLVEPNP_ITERATIVE);
     T_world_camera = from_cv(rvec, tvec).inverse();
   }
   // Reprojection over all used corners.
   const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
-  double sum = 0;
-  for (std::size_t i = 0; i < world_points.size(); ++i) {
-    const Eigen::Vector3d p = T_camera_world * Eigen::Vector3d(world_points[i].x, world_points[i].y, world_points[i].z);
-    const Eigen::Vector2d uv = K.project(p);
-    sum += std::hypot(uv.x() - image_points[i].x, uv.y() - image_points[i].y);
+  std::vector<cv::Point3d> in_camera;
+  for (const auto& w : world_points) {
+    const Eigen::Vector3d p = T_camera_world * Eigen::Vector3d(w.x, w.y, w.z);
+    in_camera.emplace_back(p.x(), p.y(), p.z());
   }
+  std::vector<cv::Point2d> projected;
+  cv::projectPoints(in_camera, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera, distortion, projected);
+  double sum = 0;
+  for (std::size_t i = 0; i < world_points.size(); ++i) sum += std::hypot(projected[i].x - image_points[i].x, projected[i].y - image_points[i].y);
   out.reprojection_px = sum / world_points.size();
   out.T_world_base = T_world_camera * T_base_camera.inverse();
   out.status = LocalizationStatus::ok;

@@ -133,6 +133,23 @@ expect_jq localize-truth "$abs"' .base_pose | (.position | map(. * .) | add | sq
 expect localize-none 0 '"status":"no_marker"' -- "$ara" --json localize "$tmp/w.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
 expect localize-bad-intrinsics 2 "fx" -- "$ara" localize "$tmp/f.png" --intrinsics -1 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
 expect localize-no-image 2 "unreadable" -- "$ara" localize "$tmp/none.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
+# --camera-info: a ROS camera_info YAML of the same (ideal) camera gives the same pose; a fisheye
+# model, a calibration of another size, and both forms at once are refused.
+cat >"$tmp/cam.yaml" <<'CAM'
+image_width: 640
+image_height: 480
+camera_matrix: {rows: 3, cols: 3, data: [570.3, 0, 319.5, 0, 570.3, 239.5, 0, 0, 1]}
+distortion_model: plumb_bob
+distortion_coefficients: {rows: 1, cols: 5, data: [0, 0, 0, 0, 0]}
+CAM
+"$ara" --json localize "$tmp/f.png" --camera-info "$tmp/cam.yaml" --map "$tmp/map.yaml" --extrinsics $ex >"$tmp/loc_info.json" 2>/dev/null
+expect_jq localize-camera-info "$abs"' .base_pose | (.position | map(. * .) | add | sqrt) < 0.005' "$tmp/loc_info.json"
+sed 's/plumb_bob/equidistant/' "$tmp/cam.yaml" >"$tmp/cam_fisheye.yaml"
+expect localize-fisheye 2 "equidistant" -- "$ara" localize "$tmp/f.png" --camera-info "$tmp/cam_fisheye.yaml" --map "$tmp/map.yaml" --extrinsics $ex
+sed 's/image_width: 640/image_width: 1280/' "$tmp/cam.yaml" >"$tmp/cam_big.yaml"
+expect localize-size 2 "1280x480" -- "$ara" localize "$tmp/f.png" --camera-info "$tmp/cam_big.yaml" --map "$tmp/map.yaml" --extrinsics $ex
+expect localize-both 2 "excludes" -- "$ara" localize "$tmp/f.png" --camera-info "$tmp/cam.yaml" --intrinsics 570.3 570.3 319.5 239.5 --map "$tmp/map.yaml" --extrinsics $ex
+expect localize-neither 2 "--intrinsics or --camera-info" -- "$ara" localize "$tmp/f.png" --map "$tmp/map.yaml" --extrinsics $ex
 expect localize-bad-map 2 "missing required key 'pose'" -- "$ara" localize "$tmp/f.png" --intrinsics 570.3 570.3 319.5 239.5 --map "$src/worlds/girder.yaml" --extrinsics $ex
 
 # ara sim: the MuJoCo robot. Parked on the wall slab it holds; released it falls; the drive fits the

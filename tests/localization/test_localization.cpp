@@ -2,6 +2,8 @@
 #include <iostream>
 
 #include <gtest/gtest.h>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "ara/core/error.hpp"
 #include "ara/core/pose.hpp"
@@ -208,4 +210,142 @@ TEST(Localization, MapFileErrorsNameTheKey) {
   EXPECT_NE(error_of("markers:\n  - {id: 3, size: 0.08, pose: {xyz: [0, 0, 0]}, colour: red}\n").find("unknown key 'colour'"),
             std::string::npos);
   EXPECT_NE(error_of("markers: []\n").find("no markers"), std::string::npos);
+}
+
+// ---- calibration files with distortion ----
+
+namespace {
+// camera_calibration_parsers' format, as `cameracalibrator.py` writes it (a Kinect-like camera).
+const char* kRosCameraInfo = R"(image_width: 640
+image_height: 480
+camera_name: rgb_A00362A07957104A
+camera_matrix:
+  rows: 3
+  cols: 3
+  data: [525.0, 0.0, 319.5, 0.0, 521.5, 239.5, 0.0, 0.0, 1.0]
+distortion_model: plumb_bob
+distortion_coefficients:
+  rows: 1
+  cols: 5
+  data: [0.2624, -0.9531, -0.0054, 0.0026, 1.1633]
+rectification_matrix:
+  rows: 3
+  cols: 3
+  data: [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+projection_matrix:
+  rows: 3
+  cols: 4
+  data: [525.0, 0.0, 319.5, 0.0, 0.0, 521.5, 239.5, 0.0, 0.0, 0.0, 1.0, 0.0]
+)";
+// cv::FileStorage's YAML, as OpenCV's calibration sample writes it.
+const char* kOpenCvCalibration = R"(%YAML:1.0
+---
+calibration_time: "Thu 17 Dec 2026 20:00:00 UTC"
+image_width: 1280
+image_height: 720
+flags: 0
+camera_matrix: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 9.1556072719327040e+02, 0., 6.4065317687466430e+02, 0.,
+       9.1410197335938830e+02, 3.5859637765120913e+02, 0., 0., 1. ]
+distortion_coefficients: !!opencv-matrix
+   rows: 5
+   cols: 1
+   dt: d
+   data: [ 9.7432771873558340e-02, -1.9966617542221210e-01,
+       -2.7862006592016430e-04, 6.5240931129403250e-04,
+       4.2734313012286020e-02 ]
+avg_reprojection_error: 2.1893453374521910e-01
+)";
+std::string calibration_error(const std::string& text) {
+  try {
+    localization::parse_camera_calibration(text, "cam.yaml");
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+}  // namespace
+
+TEST(CameraCalibration, ReadsRosCameraInfoAndOpenCvFiles) {
+  const localization::CameraCalibration ros = localization::parse_camera_calibration(kRosCameraInfo, "rgb.yaml");
+  EXPECT_EQ(ros.intrinsics.width, 640);
+  EXPECT_EQ(ros.intrinsics.height, 480);
+  EXPECT_DOUBLE_EQ(ros.intrinsics.fx, 525.0);
+  EXPECT_DOUBLE_EQ(ros.intrinsics.fy, 521.5);
+  EXPECT_DOUBLE_EQ(ros.intrinsics.cx, 319.5);
+  EXPECT_DOUBLE_EQ(ros.intrinsics.cy, 239.5);
+  EXPECT_EQ(ros.model, "plumb_bob");
+  EXPECT_EQ(ros.distortion, (std::vector<double>{0.2624, -0.9531, -0.0054, 0.0026, 1.1633}));
+  const localization::CameraCalibration cv = localization::parse_camera_calibration(kOpenCvCalibration, "out_camera_data.yml");
+  EXPECT_EQ(cv.intrinsics.width, 1280);
+  EXPECT_EQ(cv.intrinsics.height, 720);
+  EXPECT_NEAR(cv.intrinsics.fx, 915.56072719327040, 1e-9);
+  EXPECT_NEAR(cv.intrinsics.cy, 358.59637765120913, 1e-9);
+  ASSERT_EQ(cv.distortion.size(), 5u);
+  EXPECT_NEAR(cv.distortion[4], 0.042734313012286020, 1e-12);
+  // All-zero coefficients are no distortion.
+  const std::string zero = replaced(kRosCameraInfo, "[0.2624, -0.9531, -0.0054, 0.0026, 1.1633]", "[0, 0, 0, 0, 0]");
+  EXPECT_TRUE(localization::parse_camera_calibration(zero, "z.yaml").distortion.empty());
+}
+
+TEST(CameraCalibration, ErrorsNameTheKey) {
+  EXPECT_NE(calibration_error(replaced(kRosCameraInfo, "camera_matrix:", "cam_matrix:")).find("camera_matrix"), std::string::npos);
+  EXPECT_NE(calibration_error(replaced(kRosCameraInfo, "image_width: 640\n", "")).find("image_width"), std::string::npos);
+  EXPECT_NE(calibration_error(replaced(kRosCameraInfo, "plumb_bob", "equidistant")).find("equidistant"), std::string::npos);
+  EXPECT_NE(calibration_error(replaced(kRosCameraInfo, "cols: 5", "cols: 4")).find("5 numbers for a 1 x 4"), std::string::npos);
+  EXPECT_NE(calibration_error(replaced(kRosCameraInfo, "[525.0, 0.0, 319.5", "[525.0, 2.0, 319.5")).find("no skew"), std::string::npos);
+  EXPECT_NE(calibration_error(replaced(kRosCameraInfo, "0.2624", ".nan")).find("finite"), std::string::npos);
+  EXPECT_NE(calibration_error(replaced(kRosCameraInfo, "525.0, 0.0, 319.5", "-525.0, 0.0, 319.5")).find("fx"), std::string::npos);
+  EXPECT_NE(calibration_error("image_width: [").find("cam.yaml"), std::string::npos);
+}
+
+// The robot_floor view through a lens with strong barrel distortion (k1 -0.3, the image's corners
+// move by about 40 px): the rendered ideal image resampled where the lens would put each pixel.
+// With the calibration's coefficients the base is found within the accuracy goal (5 mm, 1 deg);
+// the same image read as an ideal pinhole's is farther off (the test's distortion matters).
+TEST(Localization, ThroughALensDistortion) {
+  const world::World w = world::load_world(std::string(ARA_SOURCE_DIR) + "/worlds/two_slabs.yaml");
+  const world::RgbdCamera camera(w, world::CameraModel{});
+  const Eigen::Isometry3d T_world_camera = w.view("robot_floor").T_world_camera;
+  const Eigen::Isometry3d T_base_camera = T_world_camera;  // the base at the world's origin
+  const auto frame = camera.render(T_world_camera, 1);
+  localization::CameraCalibration lens;
+  lens.intrinsics = camera.model().intrinsics;
+  lens.distortion = {-0.30, 0.12, 0.0015, -0.001, -0.02};
+  const core::CameraIntrinsics& K = lens.intrinsics;
+  const cv::Matx33d Km(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);
+  std::vector<cv::Point2f> raw, ideal;
+  for (int v = 0; v < K.height; ++v)
+    for (int u = 0; u < K.width; ++u) raw.emplace_back(static_cast<float>(u), static_cast<float>(v));
+  cv::undistortPoints(raw, ideal, Km, lens.distortion, cv::noArray(), Km);
+  cv::Mat map_x(K.height, K.width, CV_32F), map_y(K.height, K.width, CV_32F);
+  for (int v = 0; v < K.height; ++v)
+    for (int u = 0; u < K.width; ++u) map_x.at<float>(v, u) = ideal[v * K.width + u].x, map_y.at<float>(v, u) = ideal[v * K.width + u].y;
+  core::RgbImage distorted = frame.rgb;
+  const cv::Mat src(K.height, K.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data.data()));
+  cv::Mat dst(K.height, K.width, CV_8UC3, distorted.data.data());
+  cv::remap(src, dst, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(128, 128, 128));
+  auto errors = [&](const localization::Localization& loc) {
+    return std::pair{1e3 * loc.T_world_base.translation().norm(), Eigen::AngleAxisd(loc.T_world_base.linear()).angle() * 180 / M_PI};
+  };
+  const auto with = localization::localize(distorted, lens, map_of(w), T_base_camera);
+  ASSERT_EQ(with.status, localization::LocalizationStatus::ok) << with.reason;
+  const auto [mm, deg] = errors(with);
+  EXPECT_LT(mm, 5.0);
+  EXPECT_LT(deg, 1.0);
+  EXPECT_LT(with.reprojection_px, 1.0);
+  const auto without = localization::localize(distorted, K, map_of(w), T_base_camera);
+  if (without.status == localization::LocalizationStatus::ok) {
+    EXPECT_GT(errors(without).first, 2 * mm) << mm;
+  }
+  std::cout << "through the lens: " << mm << " mm, " << deg << " deg; read as a pinhole: "
+            << (without ? std::to_string(errors(without).first) + " mm" : std::string(localization::to_string(without.status))) << "\n";
 }

@@ -10,6 +10,7 @@
 #include "ara/core/camera.hpp"
 #include "ara/core/image.hpp"
 #include "ara/core/params.hpp"
+#include "ara/localization/camera_calibration.hpp"
 
 namespace ara::localization {
 
@@ -80,6 +81,12 @@ struct Localization {
 /// solution whose normal is nearest it and reject the marker when even that one is more than
 /// prior_tolerance_deg away, or when it puts the base farther than max_base_height off the marker's
 /// plane (small, far markers give such poses). Several markers: one PnP over all their corners.
+///
+/// With a calibration's distortion the corners are found in the raw image and the poses solved
+/// with its coefficients (solvePnP's distortion model; the reprojection check projects through it).
+Localization localize(const core::RgbImage& image, const CameraCalibration& camera, const MarkerMap& map,
+                      const Eigen::Isometry3d& T_base_camera, const LocalizerParams& params = {});
+/// The same for an ideal pinhole camera (no distortion).
 Localization localize(const core::RgbImage& image, const core::CameraIntrinsics& intrinsics, const MarkerMap& map,
                       const Eigen::Isometry3d& T_base_camera, const LocalizerParams& params = {});
 
