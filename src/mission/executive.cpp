@@ -649,15 +649,17 @@ struct Executive::Impl {
   }
 
   // ---- reach: which landings foot B can get to from where foot A stands ----
-  // The landing choice's screen without its collision check: foot B's pose and its stand-off each
-  // solved within the joint limits (reach_ik_attempts restarts, seeded: the same answer at any load).
+  // The landing choice's screen without its collision check: foot B's pose, its stand-off, and foot
+  // A lifted off by the same height once foot B stands there (the follower's first move), each solved
+  // within the joint limits (reach_ik_attempts restarts, seeded: the same answer at any load).
   bool within_reach(const Eigen::Isometry3d& T_world_a, const Eigen::Isometry3d& T_world_b) const {
     const Eigen::Isometry3d T = T_world_a.inverse() * T_world_b;
     if (T.translation().norm() > reach_radius) return false;
     const kinematics::IkResult at = reach_ik.solve(T, mobile_q);
     if (at.status != kinematics::IkStatus::ok) return false;
-    const Eigen::Isometry3d standoff = T * Eigen::Translation3d(0, 0, p.jump.landing.plan.standoff);
-    return reach_ik.solve(standoff, at.q).status == kinematics::IkStatus::ok;
+    const double h = p.jump.landing.plan.standoff;
+    const Eigen::Isometry3d standoff = T * Eigen::Translation3d(0, 0, h), lifted_a = Eigen::Translation3d(0, 0, -h) * T;
+    return reach_ik.solve(standoff, at.q).status == kinematics::IkStatus::ok && reach_ik.solve(lifted_a, at.q).status == kinematics::IkStatus::ok;
   }
   // How many of the landings (up to `enough`) are within reach from foot A at T_world_a.
   int count_within_reach(const Eigen::Isometry3d& T_world_a, const std::vector<planning::LandingCandidate>& landings, int enough) const {
