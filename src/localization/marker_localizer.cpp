@@ -38,6 +38,8 @@ void LocalizerParams::validate() const {
   core::require_positive("localizer.max_reprojection_px", max_reprojection_px);
   core::require_in_range("localizer.prior_tolerance_deg", prior_tolerance_deg, 0, 90);
   core::require_positive("localizer.max_base_height", max_base_height);
+  core::require_in_range("localizer.min_marker_distance_rate", min_marker_distance_rate, 0.0, 1.0);
+  core::require_in_range("localizer.corner_window_px", corner_window_px, 1, 50);
 }
 
 MarkerMap parse_marker_map(const std::string& yaml, const std::string& source) {
@@ -115,6 +117,7 @@ Localization localize(const core::RgbImage& image, const CameraCalibration& cali
   const cv::Mat distortion = calibration.distortion.empty() ? cv::Mat::zeros(1, 5, CV_64F) : cv::Mat(calibration.distortion, true).reshape(1, 1);
   auto detector = cv::aruco::DetectorParameters::create();
   detector->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  detector->minMarkerDistanceRate = params.min_marker_distance_rate; detector->cornerRefinementWinSize = 3;
   // The standing surface's normal, seen from the camera: the prior that resolves the planar flip.
   const Eigen::Vector3d expected_normal = T_base_camera.linear().transpose() * Eigen::Vector3d::UnitZ();
 
@@ -217,19 +220,59 @@ Localization localize(const core::RgbImage& image, const CameraCalibration& cali
     cv::solvePnP(world_points, image_points, camera, distortion, rvec, tvec, true, cv::SOLVEPNP_ITERATIVE);
     T_world_camera = from_cv(rvec, tvec).inverse();
   }
-  // Reprojection over all used corners.
-  const Eigen::Isometry3d T_camera_world = T_world_camera.inverse();
-  std::vector<cv::Point3d> in_camera;
-  for (const auto& w : world_points) {
-    const Eigen::Vector3d p = T_camera_world * Eigen::Vector3d(w.x, w.y, w.z);
-    in_camera.emplace_back(p.x(), p.y(), p.z());
+  auto reprojection = [&](const Eigen::Isometry3d& T_world_cam, std::vector<cv::Point2d>& projected) {
+    const Eigen::Isometry3d T_camera_world = T_world_cam.inverse();
+    std::vector<cv::Point3d> in_camera;
+    for (const auto& w : world_points) {
+      const Eigen::Vector3d p = T_camera_world * Eigen::Vector3d(w.x, w.y, w.z);
+      in_camera.emplace_back(p.x(), p.y(), p.z());
+    }
+    cv::projectPoints(in_camera, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera, distortion, projected);
+  };
+  Eigen::Isometry3d T_world_base = T_world_camera * T_base_camera.inverse();
+  if (params.on_marker_surface) {
+    // The base stands on the best marker's surface: its z is that surface's normal and its origin
+    // lies on it, so only x, y and the heading on that plane are unknown. Gauss-Newton on the
+    // reprojection of every used corner over those three, from the free pose put on the plane (a
+    // marker seen face-on fixes its own tilt worst of all: 1-2 deg at 0.5 m for an 8 cm marker, and
+    // through the camera's height that tilt moves the base).
+    const Eigen::Isometry3d& T_world_plane = map.find(first.dictionary, first.id)->T_world_marker;
+    const Eigen::Isometry3d T_plane_base = T_world_plane.inverse() * T_world_base;
+    Eigen::Vector3d s(T_plane_base.translation().x(), T_plane_base.translation().y(),
+                      std::atan2(T_plane_base.linear()(1, 0) - T_plane_base.linear()(0, 1), T_plane_base.linear()(0, 0) + T_plane_base.linear()(1, 1)));
+    auto base_of = [&](const Eigen::Vector3d& x) {
+      return Eigen::Isometry3d(T_world_plane * Eigen::Translation3d(x[0], x[1], 0) * Eigen::AngleAxisd(x[2], Eigen::Vector3d::UnitZ()));
+    };
+    const int n = static_cast<int>(world_points.size());
+    auto residuals = [&](const Eigen::Vector3d& x) {
+      std::vector<cv::Point2d> pr;
+      reprojection(base_of(x) * T_base_camera, pr);
+      Eigen::VectorXd r(2 * n);
+      for (int i = 0; i < n; ++i) r[2 * i] = pr[i].x - image_points[i].x, r[2 * i + 1] = pr[i].y - image_points[i].y;
+      return r;
+    };
+    for (int it = 0; it < 10; ++it) {
+      const Eigen::VectorXd r = residuals(s);
+      Eigen::MatrixXd J(2 * n, 3);
+      for (int k = 0; k < 3; ++k) {
+        Eigen::Vector3d d = Eigen::Vector3d::Zero();
+        d[k] = 1e-6;
+        J.col(k) = (residuals(s + d) - residuals(s - d)) / 2e-6;
+      }
+      const Eigen::Vector3d step = (J.transpose() * J + 1e-9 * Eigen::Matrix3d::Identity()).ldlt().solve(-J.transpose() * r);
+      s += step;
+      if (step.head<2>().norm() < 1e-8 && std::abs(step[2]) < 1e-8) break;
+    }
+    T_world_base = base_of(s);
+    T_world_camera = T_world_base * T_base_camera;
   }
+  // Reprojection over all used corners.
   std::vector<cv::Point2d> projected;
-  cv::projectPoints(in_camera, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera, distortion, projected);
+  reprojection(T_world_camera, projected);
   double sum = 0;
   for (std::size_t i = 0; i < world_points.size(); ++i) sum += std::hypot(projected[i].x - image_points[i].x, projected[i].y - image_points[i].y);
   out.reprojection_px = sum / world_points.size();
-  out.T_world_base = T_world_camera * T_base_camera.inverse();
+  out.T_world_base = T_world_base;
   out.status = LocalizationStatus::ok;
   return out;
 }

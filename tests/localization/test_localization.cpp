@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <iostream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -348,4 +350,120 @@ TEST(Localization, ThroughALensDistortion) {
   }
   std::cout << "through the lens: " << mm << " mm, " << deg << " deg; read as a pinhole: "
             << (without ? std::to_string(errors(without).first) + " mm" : std::string(localization::to_string(without.status))) << "\n";
+}
+
+// ---- printed markers: the black square in a white quiet zone, on dark steel ----
+
+namespace {
+// A camera image of marker 7 of DICT_4X4_50 (side 0.08 m) printed with a white margin of
+// `margin` m all round and taped to dark steel (grey 60), seen by the default intrinsics from
+// T_camera_marker: every pixel's ray meets the marker's plane, 3 x 3 samples per pixel (as the
+// sensor integrates its area), with the sensor's noise (sigma 2 grey levels).
+core::RgbImage printed_marker_view(const Eigen::Isometry3d& T_camera_marker, double margin, std::uint64_t seed) {
+  const core::CameraIntrinsics K{};
+  const double side = 0.08;
+  cv::Mat code;
+  cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50), 7, 600, code, 1);
+  const Eigen::Isometry3d T_marker_camera = T_camera_marker.inverse();
+  const Eigen::Vector3d o = T_marker_camera.translation();
+  core::RgbImage img;
+  img.width = K.width, img.height = K.height;
+  img.data.assign(static_cast<std::size_t>(3 * K.width * K.height), 0);
+  std::uint64_t state = seed * 0x9e3779b97f4a7c15ULL + 1;
+  auto noise = [&] {  // about N(0, 2): the sum of four uniform draws
+    double sum = 0;
+    for (int k = 0; k < 4; ++k) {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      sum += static_cast<double>(state >> 11) * 0x1.0p-53 - 0.5;
+    }
+    return 2.0 * std::sqrt(3.0) * sum;
+  };
+  for (int v = 0; v < K.height; ++v)
+    for (int u = 0; u < K.width; ++u) {
+      double grey = 0;
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          const Eigen::Vector3d ray = T_marker_camera.linear() * K.ray(u - 1.0 / 3 + a / 3.0, v - 1.0 / 3 + b / 3.0);
+          double g = 60;
+          if (ray.z() * o.z() < 0) {
+            const Eigen::Vector3d p = o - o.z() / ray.z() * ray;  // on the marker's plane, marker frame (y up)
+            if (std::abs(p.x()) < side / 2 && std::abs(p.y()) < side / 2) {
+              const int cu = std::clamp(static_cast<int>((p.x() / side + 0.5) * code.cols), 0, code.cols - 1);
+              const int cv_ = std::clamp(static_cast<int>((0.5 - p.y() / side) * code.rows), 0, code.rows - 1);
+              g = code.at<std::uint8_t>(cv_, cu) ? 235 : 25;
+            } else if (std::abs(p.x()) < side / 2 + margin && std::abs(p.y()) < side / 2 + margin) {
+              g = 235;
+            }
+          }
+          grey += g / 9;
+        }
+      const auto q = static_cast<std::uint8_t>(std::clamp(grey + noise(), 0.0, 255.0));
+      for (int c = 0; c < 3; ++c) img.data[3 * (v * K.width + u) + c] = q;
+    }
+  return img;
+}
+}  // namespace
+
+// At least 99 % of printed markers fully in view localised within 5 mm / 1 deg at 0.5 m, for views
+// from 0.3 to 0.8 m and 0 to 60 deg off the marker's normal, with quiet zones of one module (13 mm)
+// and of 5 mm (a tight crop). The same views through OpenCV's default detector settings and the
+// free 6-DoF pose are printed beside ours (docs/localization.md has both).
+namespace {
+struct PrintedSweep {
+  int views = 0, found = 0, within = 0, views_05 = 0, within_05 = 0;
+  std::string misses;
+};
+PrintedSweep printed_sweep(const localization::LocalizerParams& params) {
+  const core::CameraIntrinsics K{};
+  localization::MarkerMap map;
+  map.markers.push_back({7, "DICT_4X4_50", 0.08, Eigen::Isometry3d::Identity()});
+  PrintedSweep r;
+  std::uint64_t seed = 0;
+  for (double margin : {0.0133, 0.005})
+    for (double d : {0.3, 0.4, 0.5, 0.6, 0.8})
+      for (double tilt_deg : {0.0, 15.0, 30.0, 45.0, 60.0})
+        for (int k = 0; k < 4; ++k) {
+          const double tilt = tilt_deg * M_PI / 180, az = k * M_PI / 2 + 0.3;
+          // The camera on a sphere of radius d about the marker, looking at its centre, the image's
+          // x axis level (perpendicular to the marker's normal z).
+          const Eigen::Vector3d eye = d * Eigen::Vector3d(std::sin(tilt) * std::cos(az), std::sin(tilt) * std::sin(az), std::cos(tilt));
+          const Eigen::Vector3d z = -eye.normalized();
+          Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
+          if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitX();
+          x.normalize();
+          Eigen::Isometry3d T_marker_camera = Eigen::Isometry3d::Identity();
+          T_marker_camera.linear() << x, z.cross(x), z;
+          T_marker_camera.translation() = eye;
+          // The base stands on the marker's plane at its centre (base = marker = world frame).
+          const core::RgbImage img = printed_marker_view(T_marker_camera.inverse(), margin, ++seed);
+          const auto loc = localization::localize(img, K, map, T_marker_camera, params);
+          ++r.views;
+          r.found += !loc.markers.empty();
+          const bool ok = loc && loc.T_world_base.translation().norm() < 0.005 && Eigen::AngleAxisd(loc.T_world_base.linear()).angle() < M_PI / 180;
+          r.within += ok;
+          if (d == 0.5) r.views_05 += 1, r.within_05 += ok;
+          if (!ok)
+            r.misses += fmt::format(" [{:.1f} m {:.0f} deg az {} margin {:.0f} mm: {}]", d, tilt_deg, k, margin * 1e3,
+                                    loc ? fmt::format("{:.1f} mm {:.2f} deg", 1e3 * loc.T_world_base.translation().norm(),
+                                                      Eigen::AngleAxisd(loc.T_world_base.linear()).angle() * 180 / M_PI)
+                                        : loc.reason);
+        }
+  return r;
+}
+}  // namespace
+
+TEST(Localization, PrintedMarkersWithAQuietZoneAtObliqueViews) {
+  const PrintedSweep ours = printed_sweep({});
+  localization::LocalizerParams opencv;  // OpenCV's detector defaults, the free pose
+  opencv.min_marker_distance_rate = 0.05;
+  opencv.corner_window_px = 5;
+  opencv.on_marker_surface = false;
+  const PrintedSweep theirs = printed_sweep(opencv);
+  for (const auto* r : {&ours, &theirs})
+    std::cout << (r == &ours ? "ours" : "OpenCV's defaults, free pose") << ": detected " << r->found << "/" << r->views
+              << ", within 5 mm / 1 deg " << r->within << "/" << r->views << " (at 0.5 m " << r->within_05 << "/" << r->views_05 << ")"
+              << (r == &ours ? r->misses : "") << "\n";
+  EXPECT_GE(ours.within_05, ours.views_05 * 99 / 100);
+  EXPECT_GE(ours.found, ours.views * 99 / 100);
+  EXPECT_GE(ours.within, ours.views * 95 / 100);
 }
