@@ -22,14 +22,17 @@ localization::MarkerMap map_of(const world::World& w) {
   for (const auto& k : w.markers) map.markers.push_back({k.id, k.dictionary, k.size, world::marker_pose(w, k)});
   return map;
 }
-std::string error_of(const std::string& yaml) {
+// The InputError's message of parsing `text` with parse(text, source), or "no error".
+template <class Parse>
+std::string parse_error(Parse parse, const std::string& text, const char* source) {
   try {
-    localization::parse_marker_map(yaml, "map.yaml");
+    parse(text, source);
   } catch (const core::InputError& e) {
     return e.what();
   }
   return "no error";
 }
+std::string error_of(const std::string& yaml) { return parse_error(localization::parse_marker_map, yaml, "map.yaml"); }
 }  // namespace
 
 TEST(Localization, FromTheRobotsViewOfTheTwoSlabs) {
@@ -261,14 +264,7 @@ distortion_coefficients: !!opencv-matrix
        4.2734313012286020e-02 ]
 avg_reprojection_error: 2.1893453374521910e-01
 )";
-std::string calibration_error(const std::string& text) {
-  try {
-    localization::parse_camera_calibration(text, "cam.yaml");
-  } catch (const core::InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string calibration_error(const std::string& text) { return parse_error(localization::parse_camera_calibration, text, "cam.yaml"); }
 std::string replaced(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);
   if (at != std::string::npos) s.replace(at, from.size(), to);
