@@ -17,6 +17,7 @@ ara_fuzz_target(robot_config DEPS ara::core)
 ara_fuzz_target(perception_config DEPS ara::perception)
 ara_fuzz_target(urdf DEPS ara::kinematics)
 ara_fuzz_target(marker_map DEPS ara::localization)
+ara_fuzz_target(camera_info DEPS ara::localization)
 ara_fuzz_target(pose DEPS ara_cli)
 # The fault text's parser alone: the rest of ara::sim needs MuJoCo, OMPL and Embree.
 ara_fuzz_target(fault SOURCES ${PROJECT_SOURCE_DIR}/src/sim/fault.cpp DEPS ara::hal fmt::fmt)
