@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "ara/core/error.hpp"
+#include "ara/core/random.hpp"
 #include "ara/core/validate.hpp"
 #include "ara/inspection/defect_map.hpp"
 #include "ara/inspection/segnet.hpp"
@@ -188,14 +189,11 @@ struct Executive::Impl {
   // and 2 cm: only a quick bound in front of the IK (a pose beyond it cannot be reached).
   static double reach_radius_of(const kinematics::SerialChain& chain) {
     const kinematics::JointVector lo = chain.lower(), hi = chain.upper();
-    std::uint64_t state = 0x9e3779b97f4a7c15ULL;
+    core::SplitMix64 rng{1};
     double r = 0.0;
     for (int i = 0; i < 4096; ++i) {
       kinematics::JointVector q;
-      for (int j = 0; j < q.size(); ++j) {
-        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-        q[j] = lo[j] + (hi[j] - lo[j]) * static_cast<double>(state >> 11) * 0x1.0p-53;
-      }
+      for (int j = 0; j < q.size(); ++j) q[j] = lo[j] + (hi[j] - lo[j]) * rng.uniform();
       r = std::max(r, chain.forward(q).translation().norm());
     }
     return 1.1 * r + 0.02;
@@ -684,8 +682,9 @@ struct Executive::Impl {
     return in;
   }
   // How far foot A drives on along its heading before the jump: of the stances every stance_step_m
-  // over the lane that is left, the nearest to where the best landing is reach_m ahead from which at
-  // least min_reachable landings are within reach; failing that, the one with the most.
+  // from here to one step past where the best landing is reach_m ahead (within the lane that is
+  // left), the nearest to that point from which at least min_reachable landings are within reach;
+  // failing that, the one with the most.
   double choose_stance(int member, const std::vector<planning::LandingCandidate>& landings) {
     const Eigen::Isometry3d T0 = estimate();
     const double room = lane_length(member);

@@ -9,6 +9,7 @@
 
 #include "ara/core/error.hpp"
 #include "ara/core/pose.hpp"
+#include "ara/core/random.hpp"
 #include "ara/localization/marker_localizer.hpp"
 #include "ara/world/builders.hpp"
 #include "ara/world/rgbd_camera.hpp"
@@ -365,13 +366,10 @@ core::RgbImage printed_marker_view(const Eigen::Isometry3d& T_camera_marker, dou
   core::RgbImage img;
   img.width = K.width, img.height = K.height;
   img.data.assign(static_cast<std::size_t>(3 * K.width * K.height), 0);
-  std::uint64_t state = seed * 0x9e3779b97f4a7c15ULL + 1;
+  core::SplitMix64 rng{seed};
   auto noise = [&] {  // about N(0, 2): the sum of four uniform draws
     double sum = 0;
-    for (int k = 0; k < 4; ++k) {
-      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-      sum += static_cast<double>(state >> 11) * 0x1.0p-53 - 0.5;
-    }
+    for (int k = 0; k < 4; ++k) sum += rng.uniform() - 0.5;
     return 2.0 * std::sqrt(3.0) * sum;
   };
   for (int v = 0; v < K.height; ++v)
