@@ -401,8 +401,22 @@ struct Executive::Impl {
     }
     return false;
   }
+  // A segment is planned from where the plan left the arm, but the guarded touch-down, the seat and
+  // the relaxed chain leave it a few tenths of a degree away (up to 0.9 deg on a joint). Starting
+  // the servos at the plan's first sample would jerk the foot that stands on the steel along it and
+  // pull the other off its magnets, so the offset from the measured angles is faded out over the
+  // segment: it starts where the arm is and ends where the plan ends.
   bool follow(const std::string& name, const planning::TimedTrajectory& t) {
-    body.arm->follow({t.t, t.q});
+    hal::JointTrajectory anchored{t.t, t.q};
+    if (!t.q.empty()) {
+      const kinematics::JointVector offset = body.arm->joint_angles() - t.q.front();
+      const double T = t.t.back() - t.t.front();
+      for (std::size_t i = 0; i < t.q.size(); ++i) anchored.q[i] += offset * (T > 0 ? 1.0 - (t.t[i] - t.t.front()) / T : 0.0);
+      int j = 0;
+      if (offset.cwiseAbs().maxCoeff(&j) > 0.1 * std::numbers::pi / 180)
+        event(fmt::format("{} starts {:.2f} deg (j{}) from its plan's first sample: faded out over it", name, offset[j] * 180 / std::numbers::pi, j + 1));
+    }
+    body.arm->follow(anchored);
     const double end = now() + (t.t.empty() ? 0.0 : t.t.back()) + 3.0;
     while (alive && body.arm->moving()) {
       if (now() >= end) {

@@ -319,6 +319,26 @@ TEST(Mission, StanceAndLandingsWithinTheArmsReach) {
   EXPECT_GE(reachable, 6);
 }
 
+// Generated seed 2: the guarded touch-down and the compliant seat leave the arm 0.9 deg (j3) from
+// the landing as planned. The follower, started at its plan's first sample, jerked foot A along the
+// floor and pulled foot B's lower side 0.3 mm off the wall: a sensor_disagree hold (16 of seeds
+// 1-100 ended so). Each segment now starts from the measured angles, the offset faded out over it.
+TEST(Mission, TheFollowerStartsWhereTheArmIs) {
+  bench::MissionRunOptions o;
+  o.seed = 2;
+  const bench::MissionRun r = bench::run_mission(bench::generated_world(2), robot(), facts(), nullptr, o);
+  const nlohmann::json& j = r.report;
+  EXPECT_FALSE(j["fell"].get<bool>()) << j["reason"];
+  EXPECT_EQ(j["status"], "completed") << j["reason"];
+  double faded = 0.0;
+  for (const auto& e : j["events"]) {
+    const std::string what = e["what"].get<std::string>();
+    if (what.rfind("follower starts ", 0) == 0) faded = std::abs(std::stod(what.substr(16)));
+  }
+  EXPECT_GT(faded, 0.3);  // deg: the offset that was a jerk
+  EXPECT_LT(faded, 3.0);
+}
+
 TEST(Mission, BadParametersThrow) {
   mission::MissionParams p;
   p.control_rate_hz = 0;
