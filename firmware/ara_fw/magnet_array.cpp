@@ -22,7 +22,15 @@ void MagnetArray::start_phase(Phase phase) {
   for (Side& s : sides_) {
     s.pid.reset();
     s.pressing = false;
+    // The stall check judges a phase's motion by its own readings: the running mean and its history
+    // restart (a released array's last readings, from before its foot moved, are not this phase's).
     s.stall_count = 0;
+    for (int16_t& r : s.recent) r = 0;
+    s.recent_sum = 0;
+    for (int16_t& h : s.history) h = 0;
+    s.recent_at = 0;
+    s.history_at = 0;
+    s.stored = 0;
   }
   level_.reset();
   band_count_ = 0;
@@ -35,13 +43,7 @@ void MagnetArray::reset(WireMode mode) {
     s.last_raw = kGapInvalid;
     s.last_command = 0;
     s.invalid_count = 0;
-    s.same_count = 0;
-    for (int16_t& r : s.recent) r = 0;
-    s.recent_sum = 0;
-    for (int16_t& h : s.history) h = 0;
-    s.recent_at = 0;
-    s.history_at = 0;
-    s.stored = 0;
+    s.same_count = 0;  // the stall check's state: start_phase
   }
   have_filter_ = false;
   ramp_from_measurement_ = false;

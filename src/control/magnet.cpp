@@ -131,7 +131,13 @@ void MagnetArrayController::start_phase(Phase phase) {
   for (Side& s : sides_) {
     s.pid.reset(0.0);
     s.pressing = false;
+    // The stall check judges a phase's motion by its own readings: the running mean and its history
+    // restart (a released array's last readings, from before its foot moved, are not this phase's).
     s.stall_count = 0;
+    s.recent.fill(0.0);
+    s.recent_sum = 0.0;
+    s.history.fill(0.0);
+    s.stored = 0;
   }
   level_.reset(0.0);
   band_count_ = 0;
@@ -144,11 +150,7 @@ void MagnetArrayController::reset(MagnetMode mode) {
     s.last_raw = kNaN;
     s.last_command = 0.0;
     s.invalid_count = 0;
-    s.same_count = 0;
-    s.recent.fill(0.0);
-    s.recent_sum = 0.0;
-    s.history.fill(0.0);
-    s.stored = 0;
+    s.same_count = 0;  // the stall check's state: start_phase
   }
   have_filter_ = false;
   ramp_from_measurement_ = false;

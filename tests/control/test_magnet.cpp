@@ -516,6 +516,37 @@ TEST(MagnetFaults, NoFalseAlarms) {
   }
 }
 
+// A released array lifts to its gap and then ignores its readings while its foot moves; set to
+// touched with the sole 0.15 mm farther off the steel than when it was released, it must judge its
+// motion from this phase's readings alone. With the stall check's running mean carried over from
+// the lift (the reading then 0.15 mm lower), a screw going down at full speed looked stalled
+// (generated mission seed 2: a motor_stalled hold at foot B's landing).
+TEST(MagnetFaults, NoStallFromReadingsOfAnEarlierPhase) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    // The mission's descent commanded 200 PWM from its first sample; this plant's starts at 134-185,
+    // so the threshold comes down to count them all, as there.
+    MagnetControlParams cp;
+    cp.stall_pwm = 120;
+    Rig rig(MagnetPlantParams{}, cp, seed, MagnetMode::untouched);
+    rig.controller.set_target(MagnetMode::released);
+    for (int k = 0; k < 2000 && rig.controller.status() != MagnetStatus::released; ++k) rig.step();
+    ASSERT_EQ(rig.controller.status(), MagnetStatus::released);
+    for (int k = 0; k < 100; ++k) rig.step();
+    for (const MagnetSide side : {MagnetSide::left, MagnetSide::right}) rig.plant.set_steel_distance(side, 0.15e-3);
+    for (int k = 0; k < 100; ++k) rig.step();
+    rig.controller.set_target(MagnetMode::touched);
+    for (int k = 0; k < 2000 && rig.controller.status() == MagnetStatus::moving; ++k) {
+      rig.step();
+      // Near the steel the pull draws the sole flush (the mission's physics; the plant alone has none).
+      if (rig.gap(MagnetSide::left) < 1e-3)
+        for (const MagnetSide side : {MagnetSide::left, MagnetSide::right}) rig.plant.set_steel_distance(side, 0.0);
+    }
+    EXPECT_EQ(rig.controller.status(), MagnetStatus::touched) << rig.controller.reason();
+    EXPECT_EQ(rig.controller.fault(), MagnetFault::none) << rig.controller.reason();
+  }
+}
+
 TEST(MagnetFaults, InvalidReadingHoldsAtOnceAndLatchesWhenItPersists) {
   MagnetArrayController c;
   c.reset(MagnetMode::touched);

@@ -159,6 +159,34 @@ TEST(FirmwareMagnet, ReleasedLiftsAndHoldsWithoutDrive) {
   EXPECT_NEAR(loop.gap_mm(control::MagnetSide::left), 6.0, 0.1);
 }
 
+// As the host controller's MagnetFaults.NoStallFromReadingsOfAnEarlierPhase: released, the foot
+// moves 0.15 mm off the steel, then touched; the stall check must judge the descent by its own
+// readings, not by a running mean carried over from the lift.
+TEST(FirmwareMagnet, NoStallFromReadingsOfAnEarlierPhase) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    MagnetLoop loop(1.0e-3, WireMode::untouched, seed);
+    fw::MagnetArrayParams fp;
+    fp.stall_pwm = 120;  // the mission's descent commanded full drive from its first sample
+    loop.array = fw::MagnetArray(fp);
+    loop.array.reset(WireMode::untouched);
+    for (int k = 0; k < 300; ++k) loop.step();
+    loop.array.set_target(WireMode::released);
+    for (int k = 0; k < 2000; ++k) loop.step();
+    ASSERT_EQ(loop.array.status(), fw::ArrayStatus::released);
+    for (const auto side : {control::MagnetSide::left, control::MagnetSide::right}) loop.plant.set_steel_distance(side, 0.15e-3);
+    for (int k = 0; k < 100; ++k) loop.step();
+    loop.array.set_target(WireMode::touched);
+    for (int k = 0; k < 2000 && loop.array.status() == fw::ArrayStatus::moving; ++k) {
+      loop.step();
+      if (loop.gap_mm(control::MagnetSide::left) < 1.0)
+        for (const auto side : {control::MagnetSide::left, control::MagnetSide::right}) loop.plant.set_steel_distance(side, 0.0);
+    }
+    EXPECT_EQ(loop.array.status(), fw::ArrayStatus::touched);
+    EXPECT_EQ(loop.array.fault(), fw::ArrayFault::none);
+  }
+}
+
 struct FaultCase {
   sim::MagnetSensorFault sensor;
   bool stall;
