@@ -19,7 +19,9 @@ mission:  # the autonomous mission (Fig. 1)
     level_tolerance_m: 0.00015            # [m] |left - right| the guarded touch-down leaves (the array faults beyond 0.3 mm)
     standoff_m: 0.0002                    # [m] the guarded move aims the sole this far above the steel (the arm must not press it in)
     guard_settle_s: 0.3                   # [s] the arm settles this long before the sensors are read
-    guard_max_m: 0.02                     # [m] how far it may move foot B in all
+    guard_max_m: 0.02                     # [m] how far it may move the swing foot in all
+    approach_stop_m: 0.0025               # [m] the swing foot's approach stops where either sensor reads its sole this close to the steel (the steel nearer than planned: the arm would press into it and pry the standing foot up)
+    guard_creep_m: 0.002                  # [m] steps along its normal while neither sensor sees steel (farther than planned; the sensors see 4 mm beyond the released gap)
     relax_torque_nm: 3                    # [N m] every joint while both feet are touched, for relax_s: the closed chain
     relax_s: 0.3                          # [s] lets go of its servos' strain before the standing foot is released
     seat_torque_nm: 1                     # [N m] the swing foot's pitch joint (j6 next to foot B, j1 next to foot A) while its array engages: below the magnets' pull, so the sole seats flat on the steel (the two sensors measure roll, nothing measures pitch)

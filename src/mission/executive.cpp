@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -115,6 +116,8 @@ void MissionParams::validate() const {
   core::require_positive("mission.released_gap_m", released_gap_m);
   core::require_positive("mission.touch_tolerance_m", touch_tolerance_m);
   core::require_positive("mission.guard_max_m", guard_max_m);
+  core::require_positive("mission.approach_stop_m", approach_stop_m);
+  core::require_positive("mission.guard_creep_m", guard_creep_m);
   core::require_non_negative("mission.seat_torque_nm", seat_torque_nm);
   core::require_non_negative("mission.relax_torque_nm", relax_torque_nm);
   core::require_non_negative("mission.relax_s", relax_s);
@@ -406,8 +409,24 @@ struct Executive::Impl {
   // the servos at the plan's first sample would jerk the foot that stands on the steel along it and
   // pull the other off its magnets, so the offset from the measured angles is faded out over the
   // segment: it starts where the arm is and ends where the plan ends.
-  bool follow(const std::string& name, const planning::TimedTrajectory& t) {
+  //
+  // With a `guarded` foot (the swing foot coming down on the steel), the segment's last part (where its
+  // sole is within the plan's stand-off of its end, and a little more) stops where either of that
+  // foot's sensors reads the sole within approach_stop_m of the steel: steel nearer than planned
+  // would otherwise be pressed into by the arm's servos, prying the standing foot off its own.
+  bool follow(const std::string& name, const planning::TimedTrajectory& t, std::optional<Foot> guarded = {}) {
     hal::JointTrajectory anchored{t.t, t.q};
+    double armed_at = std::numeric_limits<double>::infinity();  // s into the segment
+    if (guarded && !t.q.empty()) {
+      const kinematics::SerialChain& chain = *guarded == Foot::b ? robot.a_to_b : robot.b_to_a;
+      const Eigen::Isometry3d end_pose = chain.forward(t.q.back());
+      const double near = p.jump.landing.plan.standoff + 0.005;
+      armed_at = t.t.back();
+      for (std::size_t i = t.q.size(); i-- > 0;) {
+        if ((end_pose.inverse() * chain.forward(t.q[i])).translation().norm() > near) break;
+        armed_at = t.t[i] - t.t.front();
+      }
+    }
     if (!t.q.empty()) {
       const kinematics::JointVector offset = body.arm->joint_angles() - t.q.front();
       const double T = t.t.back() - t.t.front();
@@ -417,47 +436,75 @@ struct Executive::Impl {
         event(fmt::format("{} starts {:.2f} deg (j{}) from its plan's first sample: faded out over it", name, offset[j] * 180 / std::numbers::pi, j + 1));
     }
     body.arm->follow(anchored);
-    const double end = now() + (t.t.empty() ? 0.0 : t.t.back()) + 3.0;
+    const double start = now();
+    const double end = start + (t.t.empty() ? 0.0 : t.t.back()) + 3.0;
     while (alive && body.arm->moving()) {
       if (now() >= end) {
         event(fmt::format("the arm did not finish {} in time", name));
         return false;
       }
       if (!wait(0.01) || !magnets_healthy()) return false;
+      if (now() - start >= armed_at && sole_within(*guarded, p.approach_stop_m)) {
+        body.arm->set_target(body.arm->joint_angles());
+        const kinematics::SerialChain& chain = *guarded == Foot::b ? robot.a_to_b : robot.b_to_a;
+        const double short_mm = 1e3 * (chain.forward(t.q.back()).inverse() * chain.forward(body.arm->joint_angles())).translation().norm();
+        event(fmt::format("{} of {} stopped by its sensors, {:.1f} mm before its planned end", name, hal::to_string(*guarded), short_mm));
+        const double settle = now() + 1.0;
+        while (alive && body.arm->moving() && now() < settle) wait(0.01);
+        return alive;
+      }
     }
     return alive;
   }
+  // Either distance sensor of the foot reads its sole within `d` of the steel.
+  bool sole_within(Foot f, double d) const {
+    const hal::MagnetReading r = body.magnets->read(f);
+    for (const double g : {r.gaps.gap_left_m, r.gaps.gap_right_m})
+      if (std::isfinite(g) && g - p.released_gap_m <= d) return true;
+    return false;
+  }
   // The plan puts the swing foot on the plane as perceived and localised; the last millimetres and the
-  // last tenths of a degree come from its own two distance sensors (a guarded move): while they read
+  // last tenths of a degree come from its own two distance sensors (a guarded move). While they read
   // its sole off the steel or tilted (left and right differ), the foot is moved along its normal by
-  // what they read and turned about its x axis by their difference over their spacing, within
-  // guard_max_m in all; then its array is lowered.
+  // what they read and turned about its x axis by their difference over their spacing. While neither
+  // sees steel (farther than planned) it creeps along its normal by guard_creep_m, and while one only
+  // does, no farther than that one allows. guard_max_m in all; then its array is lowered.
   void guarded_touchdown(Foot swing) {
     const kinematics::SerialChain& chain = swing == Foot::b ? robot.a_to_b : robot.b_to_a;
     const kinematics::IkSolver ik(chain);
     double moved = 0.0;
     wait(p.guard_settle_s);
-    for (int k = 0; k < 8 && alive; ++k) {
+    const int creeps = static_cast<int>(std::ceil(p.guard_max_m / p.guard_creep_m));
+    for (int k = 0; k < 8 + creeps && alive; ++k) {
       const hal::MagnetReading r = body.magnets->read(swing);
       const double l = r.gaps.gap_left_m, rr = r.gaps.gap_right_m;
-      const bool both = std::isfinite(l) && std::isfinite(rr);
-      // A sensor that sees no steel: the foot is off its landing or tilted beyond what the sensors can
-      // measure; moving it blindly could strike the foot's body on the steel, so it stays.
-      if (!both) break;
-      const double off = 0.5 * (l + rr) - p.released_gap_m;  // sole above the steel (m)
-      const double tilt = std::atan2(l - rr, p.sensor_spacing_m);  // rad, left side higher
-      if (off <= p.touch_tolerance_m && std::abs(l - rr) <= p.level_tolerance_m && (k > 0 || off <= 0.0)) {
-        if (k > 0) event(fmt::format("guarded touch-down of {}: moved {:.1f} mm along its normal, levelled to {:.2f} mm", hal::to_string(swing),
-                                     1e3 * moved, 1e3 * (l - rr)));
-        return;
+      const double room = std::max(0.0, p.guard_max_m - moved);
+      double step = 0.0, tilt = 0.0;
+      if (std::isfinite(l) && std::isfinite(rr)) {
+        const double off = 0.5 * (l + rr) - p.released_gap_m;  // sole above the steel (m)
+        tilt = std::atan2(l - rr, p.sensor_spacing_m);        // rad, left side higher
+        if (off <= p.touch_tolerance_m && std::abs(l - rr) <= p.level_tolerance_m && (k > 0 || off <= 0.0)) {
+          if (k > 0) event(fmt::format("guarded touch-down of {}: moved {:.1f} mm along its normal, levelled to {:.2f} mm", hal::to_string(swing),
+                                       1e3 * moved, 1e3 * (l - rr)));
+          return;
+        }
+        // To just above the steel: an arm pressing the sole into the steel's soft contact would leave
+        // the array's face short of it.
+        step = std::clamp(off - p.standoff_m, 0.0, room);
+      } else {
+        // Beyond the sensors' range on one side or both: along the normal without turning, by a creep
+        // step, and no nearer to the steel than the side that sees it allows.
+        step = std::min(p.guard_creep_m, room);
+        if (std::isfinite(l) || std::isfinite(rr)) step = std::min(step, (std::isfinite(l) ? l : rr) - p.released_gap_m - p.standoff_m);
+        if (step <= 0.0) break;
       }
-      // To just above the steel: an arm pressing the sole into the steel's soft contact would leave
-      // the array's face short of it.
-      const double step = std::clamp(off - p.standoff_m, 0.0, std::max(0.0, p.guard_max_m - moved));
       const kinematics::JointVector q = body.arm->joint_angles();
       const Eigen::Isometry3d T = chain.forward(q) * Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitX()) * Eigen::Translation3d(0, 0, -step);
+      // Next to a joint limit the solver may stop tens of micrometres short of its 10 um acceptance:
+      // a pose the sensors cannot tell from the target is good enough, the next reading corrects it.
       const kinematics::IkResult sol = ik.solve(T, q);
-      if (sol.status != kinematics::IkStatus::ok) break;
+      const bool close = sol.error.position <= p.touch_tolerance_m && sol.error.rotation <= p.level_tolerance_m / p.sensor_spacing_m;
+      if (sol.status != kinematics::IkStatus::ok && !(sol.status == kinematics::IkStatus::unreachable && close)) break;
       body.arm->set_target(sol.q);
       const double end = now() + 2.0;
       while (alive && body.arm->moving() && now() < end) wait(0.01);
@@ -639,7 +686,7 @@ struct Executive::Impl {
       // Touch the standing array; only then release the swing foot.
       if (!magnet(Foot::a, MagnetMode::touched)) return finish(false, "standing_not_touched", "foot A's array did not report touched");
       if (!magnet(Foot::b, MagnetMode::released)) return finish(false, "swing_not_released", "foot B's array did not lift");
-      if (!follow("to_convenient", *conv) || !follow("to_target", *to) || !follow("approach", *approach))
+      if (!follow("to_convenient", *conv) || !follow("to_target", *to) || !follow("approach", *approach, Foot::b))
         return finish(false, "motion", faulted ? report().reason : "the arm did not complete the landing motion");
       guarded_touchdown(Foot::b);
       if (!seat(Foot::b)) {
@@ -657,7 +704,7 @@ struct Executive::Impl {
       event("foot B touched: both sensors confirm the contact");
       relax_chain();
       if (!magnet(Foot::a, MagnetMode::released)) return finish(false, "standing_not_released", "foot A's array did not lift");
-      if (!follow("follower", *follower)) return finish(false, "motion", "the follower did not complete");
+      if (!follow("follower", *follower, Foot::a)) return finish(false, "motion", "the follower did not complete");
       guarded_touchdown(Foot::a);
       if (!seat(Foot::a)) return finish(false, "contact", "foot A's contact after the follower failed");
       const kinematics::JointVector q_follow = body.arm->joint_angles();

@@ -339,6 +339,40 @@ TEST(Mission, TheFollowerStartsWhereTheArmIs) {
   EXPECT_LT(faded, 3.0);
 }
 
+// The swing foot comes down on its own sensors, not on the plan. Generated seed 33: the wall was
+// 11 mm nearer than perceived after the survey turn, and the approach, followed to its end, pressed
+// foot B into it and pried foot A 1.1 mm off the floor (a sensor_disagree hold when foot A was
+// released); it now stops where a sensor reads the sole 2.5 mm off. Seed 31: the wall was farther,
+// one sensor out of range at the approach's end (a sensor_out_of_range hold); the guarded
+// touch-down now creeps along the normal until both see it. And the follower ends alike on foot A.
+TEST(Mission, TheSwingFootComesDownOnItsSensors) {
+  for (const std::uint64_t seed : {33u, 31u}) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    bench::MissionRunOptions o;
+    o.seed = seed;
+    const bench::MissionRun r = bench::run_mission(bench::generated_world(seed), robot(), facts(), nullptr, o);
+    const nlohmann::json& j = r.report;
+    EXPECT_FALSE(j["fell"].get<bool>()) << j["reason"];
+    EXPECT_EQ(j["status"], "completed") << j["reason"];
+    double b_short = 0, a_short = 0, b_moved = 0;
+    for (const auto& e : j["events"]) {
+      const std::string what = e["what"].get<std::string>();
+      const auto number_after = [&](const std::string& key) { return std::stod(what.substr(what.find(key) + key.size())); };
+      if (what.rfind("approach of foot_b stopped by its sensors, ", 0) == 0) b_short = number_after("sensors, ");
+      if (what.rfind("follower of foot_a stopped by its sensors, ", 0) == 0) a_short = number_after("sensors, ");
+      if (what.rfind("guarded touch-down of foot_b: moved ", 0) == 0) b_moved = number_after("moved ");
+    }
+    if (seed == 33) {
+      EXPECT_GT(b_short, 5.0);  // mm before the approach's planned end
+    } else {
+      EXPECT_EQ(b_short, 0.0);
+      EXPECT_GT(b_moved, 3.0);  // mm crept beyond it
+    }
+    EXPECT_GT(a_short, 1.0);
+    EXPECT_LT(a_short, 10.0);
+  }
+}
+
 TEST(Mission, BadParametersThrow) {
   mission::MissionParams p;
   p.control_rate_hz = 0;

@@ -65,6 +65,8 @@ struct MissionParams {
   double standoff_m = 0.0002;
   double guard_settle_s = 0.3;
   double guard_max_m = 0.02;
+  double approach_stop_m = 0.0025;
+  double guard_creep_m = 0.002;
   double relax_torque_nm = 3.0;
   double relax_s = 0.3;
   double seat_torque_nm = 1.0;
@@ -108,7 +110,9 @@ struct MissionParams {
     ARA_PARAM(v, level_tolerance_m, "m", "|left - right| the guarded touch-down leaves (the array faults beyond 0.3 mm)");
     ARA_PARAM(v, standoff_m, "m", "the guarded move aims the sole this far above the steel (the arm must not press it in)");
     ARA_PARAM(v, guard_settle_s, "s", "the arm settles this long before the sensors are read");
-    ARA_PARAM(v, guard_max_m, "m", "how far it may move foot B in all");
+    ARA_PARAM(v, guard_max_m, "m", "how far it may move the swing foot in all");
+    ARA_PARAM(v, approach_stop_m, "m", "the swing foot's approach stops where either sensor reads its sole this close to the steel (the steel nearer than planned: the arm would press into it and pry the standing foot up)");
+    ARA_PARAM(v, guard_creep_m, "m", "steps along its normal while neither sensor sees steel (farther than planned; the sensors see 4 mm beyond the released gap)");
     ARA_PARAM(v, relax_torque_nm, "N m", "every joint while both feet are touched, for relax_s: the closed chain");
     ARA_PARAM(v, relax_s, "s", "lets go of its servos' strain before the standing foot is released");
     ARA_PARAM(v, seat_torque_nm, "N m", "the swing foot's pitch joint (j6 next to foot B, j1 next to foot A) while its array engages: below the magnets' pull, so the sole seats flat on the steel (the two sensors measure roll, nothing measures pitch)");
