@@ -468,11 +468,13 @@ struct Executive::Impl {
   // its sole off the steel or tilted (left and right differ), the foot is moved along its normal by
   // what they read and turned about its x axis by their difference over their spacing. While neither
   // sees steel (farther than planned) it creeps along its normal by guard_creep_m, and while one only
-  // does, no farther than that one allows. guard_max_m in all; then its array is lowered.
-  void guarded_touchdown(Foot swing) {
+  // does, no farther than that one allows. guard_max_m in all. False, with an event, when the sole is
+  // not brought down on the steel and level: its array is then not lowered onto nothing.
+  bool guarded_touchdown(Foot swing) {
     const kinematics::SerialChain& chain = swing == Foot::b ? robot.a_to_b : robot.b_to_a;
     const kinematics::IkSolver ik(chain);
     double moved = 0.0;
+    std::string stopped = "out of steps";
     wait(p.guard_settle_s);
     const int creeps = static_cast<int>(std::ceil(p.guard_max_m / p.guard_creep_m));
     for (int k = 0; k < 8 + creeps && alive; ++k) {
@@ -486,7 +488,7 @@ struct Executive::Impl {
         if (off <= p.touch_tolerance_m && std::abs(l - rr) <= p.level_tolerance_m && (k > 0 || off <= 0.0)) {
           if (k > 0) event(fmt::format("guarded touch-down of {}: moved {:.1f} mm along its normal, levelled to {:.2f} mm", hal::to_string(swing),
                                        1e3 * moved, 1e3 * (l - rr)));
-          return;
+          return true;
         }
         // To just above the steel: an arm pressing the sole into the steel's soft contact would leave
         // the array's face short of it.
@@ -496,7 +498,10 @@ struct Executive::Impl {
         // step, and no nearer to the steel than the side that sees it allows.
         step = std::min(p.guard_creep_m, room);
         if (std::isfinite(l) || std::isfinite(rr)) step = std::min(step, (std::isfinite(l) ? l : rr) - p.released_gap_m - p.standoff_m);
-        if (step <= 0.0) break;
+        if (step <= 0.0) {
+          stopped = room <= 0.0 ? "moved as far as it may" : "one sensor sees no steel and the other's side is down";
+          break;
+        }
       }
       const kinematics::JointVector q = body.arm->joint_angles();
       const Eigen::Isometry3d T = chain.forward(q) * Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitX()) * Eigen::Translation3d(0, 0, -step);
@@ -504,17 +509,24 @@ struct Executive::Impl {
       // a pose the sensors cannot tell from the target is good enough, the next reading corrects it.
       const kinematics::IkResult sol = ik.solve(T, q);
       const bool close = sol.error.position <= p.touch_tolerance_m && sol.error.rotation <= p.level_tolerance_m / p.sensor_spacing_m;
-      if (sol.status != kinematics::IkStatus::ok && !(sol.status == kinematics::IkStatus::unreachable && close)) break;
+      if (sol.status != kinematics::IkStatus::ok && !(sol.status == kinematics::IkStatus::unreachable && close)) {
+        stopped = "the arm cannot move it there: " + sol.reason;
+        break;
+      }
       body.arm->set_target(sol.q);
       const double end = now() + 2.0;
       while (alive && body.arm->moving() && now() < end) wait(0.01);
       wait(p.guard_settle_s);
       moved += step;
-      if (moved >= p.guard_max_m && step == 0.0 && std::abs(tilt) < 1e-4) break;
+      if (moved >= p.guard_max_m && step == 0.0 && std::abs(tilt) < 1e-4) {
+        stopped = "moved as far as it may";
+        break;
+      }
     }
     const hal::MagnetReading r = body.magnets->read(swing);
-    event(fmt::format("guarded touch-down of {}: its sensors still read {:.2f} / {:.2f} mm after moving {:.1f} mm", hal::to_string(swing),
-                      1e3 * r.gaps.gap_left_m, 1e3 * r.gaps.gap_right_m, 1e3 * moved));
+    event(fmt::format("guarded touch-down of {}: its sensors still read {:.2f} / {:.2f} mm after moving {:.1f} mm ({})", hal::to_string(swing),
+                      1e3 * r.gaps.gap_left_m, 1e3 * r.gaps.gap_right_m, 1e3 * moved, stopped));
+    return false;
   }
 
   // The swing foot's array engages with its pitch joint limited to seat_torque_nm: the end of the
@@ -688,8 +700,7 @@ struct Executive::Impl {
       if (!magnet(Foot::b, MagnetMode::released)) return finish(false, "swing_not_released", "foot B's array did not lift");
       if (!follow("to_convenient", *conv) || !follow("to_target", *to) || !follow("approach", *approach, Foot::b))
         return finish(false, "motion", faulted ? report().reason : "the arm did not complete the landing motion");
-      guarded_touchdown(Foot::b);
-      if (!seat(Foot::b)) {
+      if (!guarded_touchdown(Foot::b) || !seat(Foot::b)) {
         if (faulted || !alive) return finish(false, "contact", "foot B's contact failed: " + report().reason);
         // Contact not confirmed by both sensors: lift it, go back the way it came, re-plan without it.
         event("foot B's contact not confirmed: retreating to the mobile configuration");
@@ -705,7 +716,7 @@ struct Executive::Impl {
       relax_chain();
       if (!magnet(Foot::a, MagnetMode::released)) return finish(false, "standing_not_released", "foot A's array did not lift");
       if (!follow("follower", *follower, Foot::a)) return finish(false, "motion", "the follower did not complete");
-      guarded_touchdown(Foot::a);
+      guarded_touchdown(Foot::a);  // short of the steel, the seat below finds no contact and holds (foot B stays touched)
       if (!seat(Foot::a)) return finish(false, "contact", "foot A's contact after the follower failed");
       const kinematics::JointVector q_follow = body.arm->joint_angles();
       const Eigen::Isometry3d T_world_a = rec.T_world_b_landed * robot.b_to_a.forward(q_follow);
