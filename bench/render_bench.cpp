@@ -53,26 +53,38 @@ std::string cpu_model() {
 }
 
 nlohmann::json bench_render(const RenderBenchOptions& options) {
-  const world::RgbdCamera camera(bench_world(options.members, options.seed), world::CameraModel{});
-  std::vector<double> ms;
+  // The default (realistic) sensor model and the ideal one (depth noise only) on the same world and
+  // poses, frame by frame in turn, so that a busy machine slows both alike.
+  const world::World w = bench_world(options.members, options.seed);
+  const world::RgbdCamera camera(w, world::CameraModel{});
+  const world::RgbdCamera ideal(w, world::CameraModel::ideal());
+  std::vector<double> ms, ideal_ms;
   world::RgbdFrame frame;
+  const auto timed = [&](const world::RgbdCamera& c, const Eigen::Isometry3d& pose, std::uint64_t seed) {
+    const auto t0 = std::chrono::steady_clock::now();
+    c.render(pose, seed, frame);
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  };
   for (int i = 0; i < options.frames + 1; ++i) {
     // A sweep over the structure, looking down and forward as the robot's camera does.
     const double a = 2.0 * std::numbers::pi * i / std::max(1, options.frames);
     const Eigen::Isometry3d pose = core::look_at({0.8 * std::cos(a), 0.6 * std::sin(a), 1.6},
                                                  {0.3 * std::cos(a + 1), 0.3 * std::sin(a + 1), 0.2}, {0, 0, 1});
-    const auto t0 = std::chrono::steady_clock::now();
-    camera.render(pose, options.seed + i, frame);
-    const double t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (i > 0) ms.push_back(t);  // the first frame sizes the buffers
+    const double t = timed(camera, pose, options.seed + i), t_ideal = timed(ideal, pose, options.seed + i);
+    if (i > 0) ms.push_back(t), ideal_ms.push_back(t_ideal);  // the first frame sizes the buffers
   }
-  std::vector<double> sorted = ms;
-  std::sort(sorted.begin(), sorted.end());
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
   double sum = 0;
   for (double t : ms) sum += t;
-  return {{"median_ms", sorted[sorted.size() / 2]},
+  const double m = median(ms), m_ideal = median(ideal_ms);
+  return {{"median_ms", m},
           {"mean_ms", sum / ms.size()},
-          {"min_ms", sorted.front()},
+          {"min_ms", *std::min_element(ms.begin(), ms.end())},
+          {"ideal_median_ms", m_ideal},
+          {"realistic_over_ideal", m / m_ideal},
           {"frames", options.frames},
           {"members", camera.world().members.size()},
           {"triangles", camera.triangle_count()},

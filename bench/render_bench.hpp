@@ -19,8 +19,10 @@ struct RenderBenchOptions {
   std::uint64_t seed = 1;
 };
 
-/// Renders `frames` frames from a camera sweep over bench_world and returns
-/// {"median_ms", "mean_ms", "min_ms", "frames", "members", "triangles", "threads", "cpu"}.
+/// Renders `frames` frames from a camera sweep over bench_world with the default (realistic) sensor
+/// model and, in turn on the same poses, the ideal one, and returns {"median_ms", "mean_ms",
+/// "min_ms" (realistic), "ideal_median_ms", "realistic_over_ideal", "frames", "members",
+/// "triangles", "threads", "cpu"}.
 nlohmann::json bench_render(const RenderBenchOptions& options);
 
 /// The CPU model name from /proc/cpuinfo ("unknown" elsewhere).

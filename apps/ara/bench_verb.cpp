@@ -16,16 +16,17 @@ namespace ara::app {
 namespace {
 void add_bench_render(CLI::App* bench, Output& out, std::function<void()>& run) {
   auto opts = std::make_shared<bench::RenderBenchOptions>();
-  CLI::App* render = bench->add_subcommand("render", "median time to render one 640x480 RGB-D frame on one core");
+  CLI::App* render = bench->add_subcommand("render", "median time to render one 640x480 RGB-D frame on one core, the realistic and the ideal sensor model");
   render->add_option("--members", opts->members, "plate members in the benchmark world")->capture_default_str()->check(CLI::Range(1, 5000));
   render->add_option("--frames", opts->frames, "frames to time")->capture_default_str()->check(CLI::Range(1, 100000));
   render->add_option("--seed", opts->seed, "world and noise seed")->capture_default_str();
   render->callback([opts, &out, &run] {
     run = [opts, &out] {
       const nlohmann::json r = bench::bench_render(*opts);
-      out.emit(r, fmt::format("render: median {:.2f} ms/frame over {} frames ({} members, {} triangles, 1 thread, {})",
-                              r["median_ms"].get<double>(), r["frames"].get<int>(), r["members"].get<int>(),
-                              r["triangles"].get<int>(), r["cpu"].get<std::string>()));
+      out.emit(r, fmt::format("render: median {:.2f} ms/frame with the realistic sensor model, {:.2f} ms ideal ({:.2f}x), over {} frames "
+                              "({} members, {} triangles, 1 thread, {})",
+                              r["median_ms"].get<double>(), r["ideal_median_ms"].get<double>(), r["realistic_over_ideal"].get<double>(),
+                              r["frames"].get<int>(), r["members"].get<int>(), r["triangles"].get<int>(), r["cpu"].get<std::string>()));
     };
   });
 }
