@@ -41,6 +41,16 @@ const core::RobotFacts& facts() {
   return f;
 }
 
+// The report of a mission on generated seed `seed`, which must complete without a fall.
+nlohmann::json completed_generated(std::uint64_t seed) {
+  bench::MissionRunOptions o;
+  o.seed = seed;
+  nlohmann::json j = bench::run_mission(bench::generated_world(seed), robot(), facts(), nullptr, o).report;
+  EXPECT_FALSE(j["fell"].get<bool>()) << seed << ": " << j["reason"];
+  EXPECT_EQ(j["status"], "completed") << seed << ": " << j["reason"];
+  return j;
+}
+
 const nlohmann::json& member(const nlohmann::json& report, const std::string& name) {
   for (const auto& m : report["members"])
     if (m["name"] == name) return m;
@@ -303,12 +313,7 @@ TEST(Mission, NoJumpOnLandingsSeenBeforeTheSurvey) {
 // 0.36 m before the best one, and the mission ended stuck; the arm reaches a wall in a band of
 // heights only (docs/mission.md).
 TEST(Mission, StanceAndLandingsWithinTheArmsReach) {
-  bench::MissionRunOptions o;
-  o.seed = 12;
-  const bench::MissionRun r = bench::run_mission(bench::generated_world(12), robot(), facts(), nullptr, o);
-  const nlohmann::json& j = r.report;
-  EXPECT_FALSE(j["fell"].get<bool>()) << j["reason"];
-  EXPECT_EQ(j["status"], "completed") << j["reason"];
+  const nlohmann::json j = completed_generated(12);
   int stances = 0, reachable = -1;
   for (const auto& e : j["events"]) {
     const std::string what = e["what"].get<std::string>();
@@ -324,12 +329,7 @@ TEST(Mission, StanceAndLandingsWithinTheArmsReach) {
 // floor and pulled foot B's lower side 0.3 mm off the wall: a sensor_disagree hold (16 of seeds
 // 1-100 ended so). Each segment now starts from the measured angles, the offset faded out over it.
 TEST(Mission, TheFollowerStartsWhereTheArmIs) {
-  bench::MissionRunOptions o;
-  o.seed = 2;
-  const bench::MissionRun r = bench::run_mission(bench::generated_world(2), robot(), facts(), nullptr, o);
-  const nlohmann::json& j = r.report;
-  EXPECT_FALSE(j["fell"].get<bool>()) << j["reason"];
-  EXPECT_EQ(j["status"], "completed") << j["reason"];
+  const nlohmann::json j = completed_generated(2);
   double faded = 0.0;
   for (const auto& e : j["events"]) {
     const std::string what = e["what"].get<std::string>();
@@ -347,13 +347,7 @@ TEST(Mission, TheFollowerStartsWhereTheArmIs) {
 // touch-down now creeps along the normal until both see it. And the follower ends alike on foot A.
 TEST(Mission, TheSwingFootComesDownOnItsSensors) {
   for (const std::uint64_t seed : {33u, 31u}) {
-    SCOPED_TRACE(testing::Message() << "seed " << seed);
-    bench::MissionRunOptions o;
-    o.seed = seed;
-    const bench::MissionRun r = bench::run_mission(bench::generated_world(seed), robot(), facts(), nullptr, o);
-    const nlohmann::json& j = r.report;
-    EXPECT_FALSE(j["fell"].get<bool>()) << j["reason"];
-    EXPECT_EQ(j["status"], "completed") << j["reason"];
+    const nlohmann::json j = completed_generated(seed);
     double b_short = 0, a_short = 0, b_moved = 0;
     for (const auto& e : j["events"]) {
       const std::string what = e["what"].get<std::string>();
