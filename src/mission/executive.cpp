@@ -405,7 +405,8 @@ struct Executive::Impl {
     return false;
   }
   // A segment is planned from where the plan left the arm, but the guarded touch-down, the seat and
-  // the relaxed chain leave it a few tenths of a degree away (up to 0.9 deg on a joint). Starting
+  // the relaxed chain leave it elsewhere (0.9 deg on a joint in generated seed 2; up to 13 deg in
+  // seeds 1-200, with the foot a few millimetres from its planned pose). Starting
   // the servos at the plan's first sample would jerk the foot that stands on the steel along it and
   // pull the other off its magnets, so the offset from the measured angles is faded out over the
   // segment: it starts where the arm is and ends where the plan ends.
@@ -420,7 +421,8 @@ struct Executive::Impl {
     if (guarded && !t.q.empty()) {
       const kinematics::SerialChain& chain = *guarded == Foot::b ? robot.a_to_b : robot.b_to_a;
       const Eigen::Isometry3d end_pose = chain.forward(t.q.back());
-      const double near = p.jump.landing.plan.standoff + 0.005;
+      constexpr double kArmingMargin = 0.005;  // m beyond the plan's stand-off where the guard is armed
+      const double near = p.jump.landing.plan.standoff + kArmingMargin;
       armed_at = t.t.back();
       for (std::size_t i = t.q.size(); i-- > 0;) {
         if ((end_pose.inverse() * chain.forward(t.q[i])).translation().norm() > near) break;
@@ -472,7 +474,10 @@ struct Executive::Impl {
   // not brought down on the steel and level: its array is then not lowered onto nothing.
   bool guarded_touchdown(Foot swing) {
     const kinematics::SerialChain& chain = swing == Foot::b ? robot.a_to_b : robot.b_to_a;
-    const kinematics::IkSolver ik(chain);
+    // A local move from where the arm is: the first descent from the measured angles finds it, so
+    // the restarts are few (reach_ik_attempts) and no solve nears the solver's wall-clock safety net
+    // (500 restarts next to a joint limit took over its 1 s under the sanitizers on a busy machine).
+    const kinematics::IkSolver ik(chain, reach_ik_params(p));
     double moved = 0.0;
     std::string stopped = "out of steps";
     wait(p.guard_settle_s);
@@ -509,7 +514,7 @@ struct Executive::Impl {
       // a pose the sensors cannot tell from the target is good enough, the next reading corrects it.
       const kinematics::IkResult sol = ik.solve(T, q);
       const bool close = sol.error.position <= p.touch_tolerance_m && sol.error.rotation <= p.level_tolerance_m / p.sensor_spacing_m;
-      if (sol.status != kinematics::IkStatus::ok && !(sol.status == kinematics::IkStatus::unreachable && close)) {
+      if (sol.status != kinematics::IkStatus::ok && !close) {
         stopped = "the arm cannot move it there: " + sol.reason;
         break;
       }
