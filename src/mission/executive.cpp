@@ -418,14 +418,14 @@ struct Executive::Impl {
   bool follow(const std::string& name, const planning::TimedTrajectory& t, std::optional<Foot> guarded = {}) {
     hal::JointTrajectory anchored{t.t, t.q};
     double armed_at = std::numeric_limits<double>::infinity();  // s into the segment
-    if (guarded && !t.q.empty()) {
-      const kinematics::SerialChain& chain = *guarded == Foot::b ? robot.a_to_b : robot.b_to_a;
-      const Eigen::Isometry3d end_pose = chain.forward(t.q.back());
+    const kinematics::SerialChain* chain = guarded ? &chain_to(*guarded) : nullptr;
+    const Eigen::Isometry3d end_pose = chain && !t.q.empty() ? chain->forward(t.q.back()) : Eigen::Isometry3d::Identity();
+    if (chain && !t.q.empty()) {
       constexpr double kArmingMargin = 0.005;  // m beyond the plan's stand-off where the guard is armed
       const double near = p.jump.landing.plan.standoff + kArmingMargin;
       armed_at = t.t.back();
       for (std::size_t i = t.q.size(); i-- > 0;) {
-        if ((end_pose.inverse() * chain.forward(t.q[i])).translation().norm() > near) break;
+        if ((end_pose.inverse() * chain->forward(t.q[i])).translation().norm() > near) break;
         armed_at = t.t[i] - t.t.front();
       }
     }
@@ -447,9 +447,9 @@ struct Executive::Impl {
       }
       if (!wait(0.01) || !magnets_healthy()) return false;
       if (now() - start >= armed_at && sole_within(*guarded, p.approach_stop_m)) {
-        body.arm->set_target(body.arm->joint_angles());
-        const kinematics::SerialChain& chain = *guarded == Foot::b ? robot.a_to_b : robot.b_to_a;
-        const double short_mm = 1e3 * (chain.forward(t.q.back()).inverse() * chain.forward(body.arm->joint_angles())).translation().norm();
+        const kinematics::JointVector q = body.arm->joint_angles();
+        body.arm->set_target(q);
+        const double short_mm = 1e3 * (end_pose.inverse() * chain->forward(q)).translation().norm();
         event(fmt::format("{} of {} stopped by its sensors, {:.1f} mm before its planned end", name, hal::to_string(*guarded), short_mm));
         const double settle = now() + 1.0;
         while (alive && body.arm->moving() && now() < settle) wait(0.01);
@@ -458,6 +458,8 @@ struct Executive::Impl {
     }
     return alive;
   }
+  // The arm's chain from the standing foot to the swing foot `swing`.
+  const kinematics::SerialChain& chain_to(Foot swing) const { return swing == Foot::b ? robot.a_to_b : robot.b_to_a; }
   // Either distance sensor of the foot reads its sole within `d` of the steel.
   bool sole_within(Foot f, double d) const {
     const hal::MagnetReading r = body.magnets->read(f);
@@ -473,7 +475,7 @@ struct Executive::Impl {
   // does, no farther than that one allows. guard_max_m in all. False, with an event, when the sole is
   // not brought down on the steel and level: its array is then not lowered onto nothing.
   bool guarded_touchdown(Foot swing) {
-    const kinematics::SerialChain& chain = swing == Foot::b ? robot.a_to_b : robot.b_to_a;
+    const kinematics::SerialChain& chain = chain_to(swing);
     // A local move from where the arm is: the first descent from the measured angles finds it, so
     // the restarts are few (reach_ik_attempts) and no solve nears the solver's wall-clock safety net
     // (500 restarts next to a joint limit took over its 1 s under the sanitizers on a busy machine).
