@@ -25,7 +25,20 @@ mission:  # the autonomous mission (Fig. 1)
     relax_torque_nm: 3                    # [N m] every joint while both feet are touched, for relax_s: the closed chain
     relax_s: 0.3                          # [s] lets go of its servos' strain before the standing foot is released
     seat_torque_nm: 1                     # [N m] the swing foot's pitch joint (j6 next to foot B, j1 next to foot A) while its array engages: below the magnets' pull, so the sole seats flat on the steel (the two sensors measure roll, nothing measures pitch)
-    survey: true                          # a full turn in place before each jump and on a level last member: the camera, looking ahead, sees the face all round
+    survey: true                          # a full turn in place before each jump and on a level last member where the views left the face seen less than views.target_seen: the camera, looking ahead, sees the face all round
+    views:  # where to look next on a level face (mission/views.hpp)
+      enabled: false                      # on a level face, before its lane, moves that show the camera what the lane will not (under and behind the start, the sides); off by default: the turns' skid drifts the estimate (docs/mission.md)
+      target_seen: 0.97                   # no more moves once the map has seen this fraction of the face
+      sample_m: 0.02                      # [m] the face's unseen map cells are sampled on this grid for the prediction
+      turn_step_deg: 30                   # [deg] candidate turns are the multiples of this, either way, up to 180
+      min_gain: 0.01                      # a move must be predicted to show at least this fraction of the face
+      max_moves: 12                       # moves at most per face
+      image_margin: 0.05                  # of the image's width and height on each side: a sample predicted this near the image's edge does not count as seen
+      move_overhead_s: 2                  # [s] the time a move costs beyond its motion (settling, the frame at its end)
+      budget_s: 300                       # [s] of robot time for one face's moves, the way back included
+      home_within_m: 0.3                  # [m] the moves begin and end at the nearest place this far along the lane at most where the robot can turn round and a marker is in view (the marker's fix takes out what the turns' skid moved)
+      turn_rate: 0.12                     # [rad/s] a turn in place's mean rate as the robot turns it, for a move's time (the skid: the wheels' commanded 0.6 turn 180 deg in 20-36 s on two_slabs)
+    still_updates: false                  # at every stop, once no wheel has moved a tick for 0.2 s, zero-velocity updates of the odometry (the gyro learns its bias: Odometry::still); off by default until measured against the batch (docs/mission.md)
     turn_clearance_m: 0.01                # [m] of the feet's bodies from the drawn face's edges during a turn
     turn_rate: 0.6                        # [rad/s] the wheel speeds' commanded turn rate (the skid turns slower)
     turn_gain: 2                          # [1/s] on the heading error (gyro-fused odometry)

@@ -25,7 +25,7 @@ ara_test(sim SOURCES sim/test_sim.cpp DEPS ara::world)
 add_test(NAME determinism_under_load
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/test_determinism.sh $<TARGET_FILE:ara> $<TARGET_FILE:test_planning> ${PROJECT_SOURCE_DIR})
 set_tests_properties(determinism_under_load PROPERTIES RUN_SERIAL TRUE)
-ara_test(mission SOURCES mission/test_mission.cpp DEPS ara_bench_mission ara::inspection ara::world ara::sim)
+ara_test(mission SOURCES mission/test_mission.cpp mission/test_views.cpp DEPS ara_bench_mission ara::inspection ara::world ara::sim)
 # The firmware's core on the host (the same sources as the AVR image).
 add_executable(test_firmware firmware/test_protocol.cpp firmware/test_firmware.cpp firmware/test_serial_port.cpp)
 target_link_libraries(test_firmware PRIVATE ara::firmware_core ara::hal_serial ara::sim ara_warnings GTest::gtest GTest::gtest_main util)

@@ -42,6 +42,16 @@ void Odometry::reset_pose(const Pose2& start) {
   P_ = Eigen::Vector4d(1e-8, 1e-8, 1e-8, bias_var).asDiagonal();
 }
 
+void Odometry::still(double gyro, double dt) {
+  if (!(dt > 0) || !std::isfinite(gyro)) return;
+  P_(3, 3) += 1e-10 * dt;
+  const double S = P_(3, 3) + p_.gyro_noise * p_.gyro_noise;
+  const Eigen::Vector4d K = P_.col(3) / S;
+  x_ += K * (gyro - x_[3]);
+  x_[2] = wrap_angle(x_[2]);
+  P_ -= K * P_.row(3);
+}
+
 void Odometry::correct(const Pose2& z, double sigma_xy, double sigma_phi) {
   if (!std::isfinite(z.x) || !std::isfinite(z.y) || !std::isfinite(z.phi) || !(sigma_xy > 0) || !(sigma_phi > 0)) return;
   Eigen::Matrix<double, 3, 4> H = Eigen::Matrix<double, 3, 4>::Zero();

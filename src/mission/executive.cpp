@@ -143,6 +143,7 @@ void MissionParams::validate() const {
   core::require_in_range("mission.min_reachable", min_reachable, 1, 10000);
   core::require_in_range("mission.max_jumps", max_jumps, 0, 1000);
   core::require_positive("mission.max_sim_time_s", max_sim_time_s);
+  views.validate();
   if (camera.width % 2 || camera.height % 2) throw core::ParameterError(fmt::format("mission.camera: the image size {}x{} must be even (the CNN sees it halved)", camera.width, camera.height));
 }
 
@@ -164,6 +165,7 @@ struct Executive::Impl {
   kinematics::IkSolver reach_ik;     // foot A standing, reach_ik_attempts restarts: the reach check
   kinematics::JointVector mobile_q;  // the arm's angles in the mobile configuration: the reach check's first seed
   double reach_radius = 0.0;         // m, no foot B pose farther from foot A is within the arm's reach
+  Eigen::Isometry3d T_base_camera = Eigen::Isometry3d::Identity();  // the last frame's mount, as corrected
 
   Impl(Executive& e, hal::Robot b, const kinematics::RobotModel& r, MissionParams params, const inspection::Segmenter* s,
        const Eigen::Isometry3d& start)
@@ -255,8 +257,9 @@ struct Executive::Impl {
   }
 
   // ---- localisation ----
-  Eigen::Isometry3d estimate() const {
-    const control::Pose2 q = odometry.pose();
+  Eigen::Isometry3d estimate() const { return world_of(odometry.pose()); }
+  // Foot A's pose in the world for a pose in the odometry's plane.
+  Eigen::Isometry3d world_of(const control::Pose2& q) const {
     return T_world_surface * Eigen::Translation3d(q.x, q.y, 0.0) * Eigen::AngleAxisd(q.phi, Eigen::Vector3d::UnitZ());
   }
   void rebase(const Eigen::Isometry3d& T_world_base) {
@@ -268,6 +271,43 @@ struct Executive::Impl {
   void odometry_step(double dt) {
     const hal::WheelTicks k = body.drive->ticks(Foot::a);
     odometry.update(static_cast<long>(k.left), static_cast<long>(k.right), body.imu->read().angular_rate.z(), dt);
+  }
+  // One odometry step with the wheels commanded to stop (with still_updates): once no wheel of
+  // either foot has moved a tick for still_after_s, the robot is at rest and the step is a
+  // zero-velocity update (the gyro learns its bias: Odometry::still); before that, a plain step (the
+  // wheels still run down). Without still_updates, the stops step the odometry as before 2026-12-18.
+  struct Rest {
+    hal::WheelTicks a, b;
+    double quiet_s = -1.0;  // < 0: not started
+  };
+  void rest_step(double dt, Rest& r) {
+    const hal::WheelTicks a = body.drive->ticks(Foot::a), b = body.drive->ticks(Foot::b);
+    const bool moved = r.quiet_s < 0 || a.left != r.a.left || a.right != r.a.right || b.left != r.b.left || b.right != r.b.right;
+    r.quiet_s = moved ? 0.0 : r.quiet_s + dt;
+    r.a = a, r.b = b;
+    if (r.quiet_s >= still_after_s) {
+      odometry.set_ticks(static_cast<long>(a.left), static_cast<long>(a.right));
+      odometry.still(body.imu->read().angular_rate.z(), dt);
+    } else {
+      odometry.update(static_cast<long>(a.left), static_cast<long>(a.right), body.imu->read().angular_rate.z(), dt);
+    }
+  }
+  static constexpr double still_after_s = 0.2;
+  bool settle(double seconds) {
+    const double dt = 1.0 / p.control_rate_hz;
+    if (!p.still_updates) {
+      for (double t = 0; t < seconds; t += dt) {
+        if (!wait(dt)) return false;
+        odometry_step(dt);
+      }
+      return true;
+    }
+    Rest r;
+    for (double t = 0; t < seconds - 1e-9; t += dt) {
+      if (!wait(dt)) return false;
+      rest_step(dt, r);
+    }
+    return true;
   }
   void marker_fix(const core::RgbImage& rgb, const Eigen::Isometry3d& T_base_camera) {
     if (ex.drawing_.markers.markers.empty()) return;
@@ -292,6 +332,7 @@ struct Executive::Impl {
     report().capture_ms += ms_since(t0);
     ++report().frames;
     f.T_base_camera = report().camera_mount_correction * f.T_base_camera;
+    T_base_camera = f.T_base_camera;
     marker_fix(f.rgb, f.T_base_camera);
     t0 = Clock::now();
     last = perception.perceive(f.cloud, f.T_base_camera);
@@ -822,9 +863,10 @@ struct Executive::Impl {
   }
 
   // ---- mobile: one straight lane along the heading, to the drawn face's end or the perceived edge ----
-  double lane_length(int member) const {
+  double lane_length(int member) const { return lane_length(member, estimate()); }
+  double lane_length(int member, const Eigen::Isometry3d& T_world_a) const {
     const DrawnMember& m = ex.drawing_.members[member];
-    const Eigen::Isometry3d T = member_inverse[member] * estimate();
+    const Eigen::Isometry3d T = member_inverse[member] * T_world_a;
     const Eigen::Vector2d o = T.translation().head<2>(), x = T.linear().col(0).head<2>().normalized(), y(-x.y(), x.x());
     const double half_l = 0.5 * p.jump.footprint_length + p.edge_clearance_m, half_w = 0.5 * p.jump.footprint_width;
     double s = 0.0;
@@ -841,7 +883,7 @@ struct Executive::Impl {
 
   // Drives straight ahead by up to `distance` (m, within the drawn face), a frame every frame_every_m;
   // with `watch_edge`, stops at the first frame whose decision is not mobile (the surface ends ahead).
-  bool drive_straight(int member, double distance, bool watch_edge, const std::string& why) {
+  bool drive_straight(int member, double distance, bool watch_edge, const std::string& why, bool frame_at_end = false) {
     const double length = std::min(distance, lane_length(member));
     if (length < 0.02) {
       event(fmt::format("no room to drive on '{}' ahead ({:.0f} mm)", ex.drawing_.members[member].name, 1e3 * std::max(0.0, length)));
@@ -882,10 +924,17 @@ struct Executive::Impl {
     body.drive->command(Foot::b, 0, 0);
     const control::Pose2 q = odometry.pose();
     if (alive && !faulted) {
-      wait(0.5);
-      odometry_step(0.5);
+      if (p.still_updates) {
+        settle(0.5);
+      } else {
+        wait(0.5);
+        odometry_step(0.5);
+      }
       event(fmt::format("{} ended after {:.3f} m ({})", why, std::hypot(q.x - q0.x, q.y - q0.y),
                         edge ? "perception: the standing surface ends ahead, a landing in view" : "its end"));
+      // With frame_at_end, a frame where the drive ended unless one was taken within half a step of
+      // it (a view's drive a hair short of a step would otherwise end unseen).
+      if (frame_at_end && !edge && std::hypot(q.x - at_frame.x, q.y - at_frame.y) > 0.5 * p.frame_every_m) look();
     }
     return alive && !faulted;
   }
@@ -899,8 +948,8 @@ struct Executive::Impl {
     return {cx + half * std::cos(q.phi + a), cy + half * std::sin(q.phi + a), q.phi + a};
   }
   // Both feet's bodies over the drawn face (with turn_clearance_m) at every 5 degrees of the turn.
-  bool turn_fits(int member, double dphi) const {
-    const control::Pose2 q0 = odometry.pose();
+  bool turn_fits(int member, double dphi) const { return turn_fits(member, odometry.pose(), dphi); }
+  bool turn_fits(int member, const control::Pose2& q0, double dphi) const {
     const DrawnMember& dm = ex.drawing_.members[member];
     const double hl = 0.5 * p.foot_body_length_m, hw = 0.5 * p.foot_body_width_m;
     const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(dphi) / (5 * std::numbers::pi / 180))));
@@ -964,8 +1013,10 @@ struct Executive::Impl {
     body.drive->command(Foot::a, 0, 0);
     body.drive->command(Foot::b, 0, 0);
     if (!alive || faulted) return false;
+    Rest rest;
     for (double t = 0; t < 0.5 && wait(dt); t += dt) {  // settle, integrating the gyro as it does
-      odometry_step(dt);
+      if (p.still_updates) rest_step(dt, rest);
+      else odometry_step(dt);
       done += control::wrap_angle(odometry.pose().phi - phi);
       phi = odometry.pose().phi;
       follow_turn(q0, done);
@@ -980,7 +1031,179 @@ struct Executive::Impl {
   // reversing the skid jolts the feet.
   bool survey(int member) {
     if (!p.survey) return true;
+    int samples = 0;
+    const std::size_t unseen = unseen_on(member, samples).size();
+    if (p.views.enabled && samples > 0 && 1.0 - static_cast<double>(unseen) / samples >= p.views.target_seen) {
+      event(fmt::format("no survey: the map has seen {:.0f} % of '{}'", 100.0 * (1.0 - static_cast<double>(unseen) / samples),
+                        ex.drawing_.members[member].name));
+      return true;
+    }
     return turn(member, 2 * std::numbers::pi, "survey");
+  }
+
+  // ---- mobile: views, what the lane did not see ----
+  // The member's drawn face sampled every views.sample_m: the samples its map has not seen (world
+  // points), and how many samples the face has.
+  std::vector<Eigen::Vector3d> unseen_on(int member, int& samples) const {
+    const DrawnMember& dm = ex.drawing_.members[member];
+    const MemberInspection& mi = ex.report_.members[member];
+    std::vector<Eigen::Vector3d> unseen;
+    samples = 0;
+    Eigen::AlignedBox2d box;
+    for (const auto& q : dm.face.outline) box.extend(q);
+    const std::vector<std::int8_t> cells = mi.map ? mi.map->cells() : std::vector<std::int8_t>{};
+    for (double y = box.min().y() + 0.5 * p.views.sample_m; y < box.max().y(); y += p.views.sample_m)
+      for (double x = box.min().x() + 0.5 * p.views.sample_m; x < box.max().x(); x += p.views.sample_m) {
+        const Eigen::Vector2d xy(x, y);
+        if (!dm.face.contains(xy)) continue;
+        ++samples;
+        if (mi.map) {
+          const inspection::SurfaceGrid& g = mi.map->grid();
+          const int c = static_cast<int>(std::floor((x - g.origin.x()) / g.cell)), r = static_cast<int>(std::floor((y - g.origin.y()) / g.cell));
+          if (c >= 0 && r >= 0 && c < g.cols && r < g.rows && cells[static_cast<std::size_t>(r) * g.cols + c] >= 0) continue;
+        }
+        unseen.push_back(dm.T_world_member * Eigen::Vector3d(x, y, 0.0));
+      }
+    return unseen;
+  }
+  // The midpoint between the feet, about which a turn in place pivots, for foot A at q; and foot A's
+  // pose for a midpoint and heading.
+  Eigen::Vector2d midpoint(const control::Pose2& q) const {
+    const double half = -0.5 * p.jump.mobile.translation().x();
+    return {q.x - half * std::cos(q.phi), q.y - half * std::sin(q.phi)};
+  }
+  control::Pose2 foot_a_at(const Eigen::Vector2d& mid, double phi) const {
+    const double half = -0.5 * p.jump.mobile.translation().x();
+    return {mid.x() + half * std::cos(phi), mid.y() + half * std::sin(phi), phi};
+  }
+  // The way back from q to `home`: turn the midpoint towards home's, drive there, turn to home's
+  // heading (nothing to drive when the midpoints are within 2 cm). Whether it all stays on the face.
+  bool way_back_fits(int member, const control::Pose2& q, const control::Pose2& home) const {
+    const Eigen::Vector2d d = midpoint(home) - midpoint(q);
+    if (d.norm() < 0.02) return turn_fits(member, q, control::wrap_angle(home.phi - q.phi));
+    const double b = std::atan2(d.y(), d.x());
+    const double a1 = control::wrap_angle(b - q.phi);
+    if (!turn_fits(member, q, a1) || lane_length(member, world_of(turned(q, a1))) < d.norm() - 0.01) return false;
+    return turn_fits(member, foot_a_at(midpoint(home), b), control::wrap_angle(home.phi - b));
+  }
+  // How far (rad) the way back from q to home turns.
+  double way_back_turn(const control::Pose2& q, const control::Pose2& home) const {
+    const Eigen::Vector2d d = midpoint(home) - midpoint(q);
+    if (d.norm() < 0.02) return std::abs(control::wrap_angle(home.phi - q.phi));
+    const double b = std::atan2(d.y(), d.x());
+    return std::abs(control::wrap_angle(b - q.phi)) + std::abs(control::wrap_angle(home.phi - b));
+  }
+  bool go_back(int member, const control::Pose2& home) {
+    const control::Pose2 q = odometry.pose();
+    const Eigen::Vector2d d = midpoint(home) - midpoint(q);
+    if (d.norm() >= 0.02) {
+      if (!turn(member, control::wrap_angle(std::atan2(d.y(), d.x()) - q.phi), "back to the views' start")) return false;
+      const control::Pose2 t = odometry.pose();
+      const Eigen::Vector2d e = midpoint(home) - midpoint(t);
+      const double along = e.dot(Eigen::Vector2d(std::cos(t.phi), std::sin(t.phi)));
+      if (along > 0.01 && !drive_straight(member, along, false, "back to the views' start")) return false;
+    }
+    const double a = control::wrap_angle(home.phi - odometry.pose().phi);
+    return std::abs(a) < p.turn_tolerance_rad || turn(member, a, "back to the views' start");
+  }
+  // A marker of the drawing fully in the camera's view (its four corners predicted seen) with foot A at q.
+  bool marker_in_view(const ViewModel& m, const control::Pose2& q) const {
+    ViewParams whole = p.views;
+    whole.image_margin = 0.01;  // the detector needs the marker whole in the image, no more
+    for (const localization::MapMarker& mk : ex.drawing_.markers.markers) {
+      bool all = true;
+      for (double a : {-0.5, 0.5})
+        for (double b : {-0.5, 0.5}) all = all && sees(m, whole, q, mk.T_world_marker * Eigen::Vector3d(a * mk.size, b * mk.size, 0.0));
+      if (all) return true;
+    }
+    return false;
+  }
+  // Before the lane, on a level face: moves (mission/views.hpp) that show the camera what the lane
+  // will not (under and behind the start, the sides), until the map and the lane to come have seen
+  // views.target_seen of the face, no move shows enough, or the budget is spent; then back to where
+  // they began, a "home" a little along the lane where the robot can turn round and a marker of the
+  // drawing is in view. The turns' skid moves the feet's midpoint by a few centimetres that nothing
+  // measures; the marker's fix at home takes that error out before the lane and the jump. Without
+  // such a home there are no views. The prediction uses the last frame's mount; what the frames
+  // then show is what the map keeps.
+  bool look_around(int member) {
+    if (!p.views.enabled || p.views.max_moves == 0) return true;
+    ViewModel m;
+    m.camera = p.camera;
+    m.T_base_camera = T_base_camera;
+    m.range_m = p.inspect_range_m;
+    m.turn_frame_rad = p.turn_frame_rad;
+    m.frame_every_m = p.frame_every_m;
+    m.speed = p.tracking.speed;
+    m.world = [this](const control::Pose2& q) { return world_of(q); };
+    m.turned = [this](const control::Pose2& q, double a) { return turned(q, a); };
+    m.turn_fits = [this, member](const control::Pose2& q, double a) { return turn_fits(member, q, a); };
+    m.room_ahead = [this, member](const control::Pose2& q) { return lane_length(member, world_of(q)); };
+    const std::string name = ex.drawing_.members[member].name;
+    // Home: the nearest pose along the lane from which a half turn fits and a marker is in view.
+    const control::Pose2 q0 = odometry.pose();
+    const double room = lane_length(member);
+    std::optional<double> ahead;
+    for (double d = 0.0; d <= std::min(room, p.views.home_within_m) + 1e-9 && !ahead; d += 0.01) {
+      const control::Pose2 q{q0.x + d * std::cos(q0.phi), q0.y + d * std::sin(q0.phi), q0.phi};
+      if (turn_fits(member, q, std::numbers::pi) && turn_fits(member, q, -std::numbers::pi) && marker_in_view(m, q)) ahead = d;
+    }
+    if (!ahead) {
+      event(fmt::format("views: no place within {:.2f} m along the lane on '{}' where the robot can turn round with a marker in view; none",
+                        p.views.home_within_m, name));
+      return true;
+    }
+    if (*ahead > 0.01 && !drive_straight(member, *ahead, false, "to the views' start")) return false;
+    const control::Pose2 home = odometry.pose();
+    m.can_return = [this, member, &home](const control::Pose2& q) { return way_back_fits(member, q, home); };
+    m.return_turn = [this, &home](const control::Pose2& q) { return way_back_turn(q, home); };
+    double turned_so_far = 0.0;
+    // What the lane from home will see (the same prediction) is no target for the views.
+    std::vector<control::Pose2> lane;
+    for (double s = 0.0; s <= lane_length(member) + 1e-9; s += p.frame_every_m)
+      lane.push_back({home.x + s * std::cos(home.phi), home.y + s * std::sin(home.phi), home.phi});
+    const auto the_lane_sees = [&](const Eigen::Vector3d& x) {
+      for (const control::Pose2& f : lane)
+        if (sees(m, p.views, f, x)) return true;
+      return false;
+    };
+    const double t0 = now();
+    int moves = 0;
+    for (; moves < p.views.max_moves; ++moves) {
+      int samples = 0;
+      std::vector<Eigen::Vector3d> unseen = unseen_on(member, samples);
+      std::erase_if(unseen, the_lane_sees);
+      const double seen = samples ? 1.0 - static_cast<double>(unseen.size()) / samples : 1.0;
+      if (seen >= p.views.target_seen) {
+        event(fmt::format("views: the map and the lane to come see {:.0f} % of '{}'", 100 * seen, name));
+        break;
+      }
+      m.turn_left = p.views.max_turn_deg * std::numbers::pi / 180 - turned_so_far;
+      const std::optional<ViewMove> v = next_view(unseen, samples, odometry.pose(), m, p.views);
+      if (!v) {
+        event(fmt::format("views: with the lane to come {:.0f} % of '{}' seen; no move that fits (and the turns left) shows {:.0f} % more", 100 * seen,
+                          name, 100 * p.views.min_gain));
+        break;
+      }
+      if (now() - t0 + v->seconds > p.views.budget_s) {
+        event(fmt::format("views: with the lane to come {:.0f} % of '{}' seen; the budget of {:.0f} s is spent", 100 * seen, name, p.views.budget_s));
+        break;
+      }
+      enter(Mode::mobile, fmt::format("views: with the lane to come {:.0f} % of '{}' seen; turn {:.0f} deg, drive {:.2f} m, turn {:.0f} deg to see "
+                                      "{:.0f} % more",
+                                      100 * seen, name, v->turn * 180 / std::numbers::pi, v->drive, v->turn_after * 180 / std::numbers::pi,
+                                      100.0 * v->gain / samples));
+      if (v->turn != 0.0 && !turn(member, v->turn, "view")) return false;
+      if (v->drive > 0.0 && !drive_straight(member, v->drive, false, "view", true)) return false;
+      if (v->turn_after != 0.0 && !turn(member, v->turn_after, "view")) return false;
+      turned_so_far += std::abs(v->turn) + std::abs(v->turn_after);
+    }
+    if (moves == 0) return true;
+    if (!go_back(member, home)) return false;
+    const int fixes = report().marker_fixes;
+    look();
+    event(report().marker_fixes > fixes ? "views: back at their start, a marker fix" : "views: back at their start, but no marker fix");
+    return true;
   }
 
   void run(std::optional<std::string> goal) {
@@ -990,16 +1213,12 @@ struct Executive::Impl {
     enter(Mode::start, "arrays untouched, settling");
     body.magnets->command(Foot::a, MagnetMode::untouched);
     body.magnets->command(Foot::b, MagnetMode::untouched);
-    // Settling at rest: the odometry learns the gyro's bias (the wheels say the turn rate is 0).
+    // Settling at rest: the odometry learns the gyro's bias.
     {
       const hal::WheelTicks k = body.drive->ticks(Foot::a);
       odometry.set_ticks(static_cast<long>(k.left), static_cast<long>(k.right));
     }
-    const double dt = 1.0 / p.control_rate_hz;
-    for (double t = 0; t < p.settle_s; t += dt) {
-      if (!wait(dt)) return end(MissionStatus::aborted);
-      odometry_step(dt);
-    }
+    if (!settle(p.settle_s)) return end(MissionStatus::aborted);
     if (!magnets_healthy()) return end(MissionStatus::aborted);
     rebase(estimate());
     enter(Mode::localise, "first frame: markers, switching decision, inspection");
@@ -1028,6 +1247,8 @@ struct Executive::Impl {
     std::size_t next = 1;
     for (int jumps = 0; alive && !faulted; ++jumps) {
       report().members[current].visited = true;
+      // What the lane will not see, where the face is level (a turn on a wall would fight gravity).
+      if (std::abs(T_world_surface.linear().col(2).z()) > 0.9 && !look_around(current)) break;
       if (!drive_straight(current, 1e9, true, "lane")) break;
       enter(Mode::perceive, "at the lane's end: a fresh frame");
       look();

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -89,6 +90,29 @@ TEST(Odometry, ASkiddingTurnDoesNotCorruptTheGyroBias) {
   EXPECT_NEAR(ekf.pose().phi, 0.5, 1e-12);
   EXPECT_NEAR(ekf.gyro_bias(), bias, 2e-4);
   EXPECT_LT(ekf.covariance()(0, 0), 1e-7);
+}
+
+// At rest, the simulation's gyro (0.003 rad/s bias, 0.002 rad/s white noise per 50 Hz sample): one
+// second of still() learns the bias to its noise over 50 samples (0.00028 rad/s), within 0.001 on
+// every seed, and holds the heading where update() integrates the gyro's noise into it.
+TEST(Odometry, AtRestTheGyroLearnsItsBias) {
+  DriveParams d;
+  const double bias = 0.003;
+  double worst = 0.0;
+  for (int seed = 1; seed <= 20; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> noise(0.0, d.gyro_noise);
+    Odometry a(d, {});
+    for (int i = 0; i < 50; ++i) a.still(bias + noise(rng), 0.02);
+    worst = std::max(worst, std::abs(a.gyro_bias() - bias));
+    EXPECT_EQ(a.pose().phi, 0.0);
+    EXPECT_LT(a.covariance()(3, 3), 1e-7);
+  }
+  EXPECT_LT(worst, 0.001);
+  Odometry bad(d, {});
+  bad.still(std::nan(""), 0.02);
+  bad.still(0.1, 0.0);
+  EXPECT_EQ(bad.gyro_bias(), 0.0);
 }
 
 TEST(Tracking, EveryPathWithinFiveMillimetresRms) {

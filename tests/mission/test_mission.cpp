@@ -246,6 +246,31 @@ TEST(Mission, TwoSlabsFloorToWallCompletes) {
   EXPECT_GT(member(j, "floor_slab")["defect_iou"].get<double>(), 0.35);
 }
 
+// The views (off by default, docs/mission.md) on two_slabs, whose marker is in view from the start:
+// before the lane the robot drives on, turns round and looks back at the floor under and behind its
+// start, comes back and takes the marker's fix; the floor is then seen more than the lane and the
+// survey see it (0.52 without the views; 0.70 with them, seed 1), and the mission still completes.
+TEST(Mission, TheViewsShowTheFloorBehindTheStart) {
+  const inspection::Segmenter model = inspection::Segmenter::load(kSource + "/models/segnet.pt");
+  bench::MissionRunOptions o;
+  o.seed = 1;
+  o.mission.views.enabled = true;
+  o.mission.still_updates = true;
+  const nlohmann::json j = bench::run_mission(slabs(), robot(), facts(), &model, o).report;
+  EXPECT_FALSE(j["fell"].get<bool>()) << j["reason"];
+  EXPECT_EQ(j["status"], "completed") << j["reason"];
+  int half_turns = 0, back = 0;
+  for (const auto& e : j["events"]) {
+    const std::string w = e["what"].get<std::string>();
+    half_turns += w.find("view: turned 17") != std::string::npos || w.find("view: turned -17") != std::string::npos;
+    back += w == "views: back at their start, a marker fix";
+  }
+  EXPECT_GE(half_turns, 1);
+  EXPECT_EQ(back, 1);
+  EXPECT_GT(member(j, "floor_slab")["coverage"].get<double>(), 0.62);
+  EXPECT_GT(member(j, "floor_slab")["defect_iou"].get<double>(), 0.35);
+}
+
 // A fault the magnet controllers detect (a stuck distance sensor on either foot while driving)
 // holds the robot on its touched magnets at once and ends the mission,
 // naming the fault; it never falls and nothing is released. (A magnet that loses its pull without a

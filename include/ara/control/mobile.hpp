@@ -62,6 +62,10 @@ class Odometry {
   /// The encoders' counts now, so that the next update() counts from them (after a reset or when
   /// the counters did not start at zero); no motion is integrated.
   void set_ticks(long ticks_left, long ticks_right) { last_l_ = ticks_left, last_r_ = ticks_right; }
+  /// One step at rest (wheels stopped, the feet held by their magnets): nothing moves, and the
+  /// gyro's reading is its bias plus noise, a zero-velocity update of the bias with the gyro's own
+  /// noise. The encoders cannot do that as well: one tick per step is far more than the bias.
+  void still(double gyro, double dt);
   /// A Kalman update with an absolute pose (a marker fix) of standard deviations sigma_xy (m) and
   /// sigma_phi (rad); ignored when not finite. No allocation.
   void correct(const Pose2& measured, double sigma_xy, double sigma_phi);

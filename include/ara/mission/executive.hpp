@@ -19,6 +19,7 @@
 #include "ara/hal/hal.hpp"
 #include "ara/kinematics/robot_model.hpp"
 #include "ara/mission/drawing.hpp"
+#include "ara/mission/views.hpp"
 #include "ara/perception/switching.hpp"
 #include "ara/planning/jump_executor.hpp"
 #include "ara/core/params.hpp"
@@ -71,6 +72,8 @@ struct MissionParams {
   double relax_s = 0.3;
   double seat_torque_nm = 1.0;
   bool survey = true;
+  ViewParams views;
+  bool still_updates = false;
   double foot_body_length_m = 0.19;        // m, robot.yaml's foot_body: what must stay over the face in a turn
   double foot_body_width_m = 0.21;
   double turn_clearance_m = 0.01;
@@ -116,7 +119,9 @@ struct MissionParams {
     ARA_PARAM(v, relax_torque_nm, "N m", "every joint while both feet are touched, for relax_s: the closed chain");
     ARA_PARAM(v, relax_s, "s", "lets go of its servos' strain before the standing foot is released");
     ARA_PARAM(v, seat_torque_nm, "N m", "the swing foot's pitch joint (j6 next to foot B, j1 next to foot A) while its array engages: below the magnets' pull, so the sole seats flat on the steel (the two sensors measure roll, nothing measures pitch)");
-    ARA_PARAM(v, survey, "", "a full turn in place before each jump and on a level last member: the camera, looking ahead, sees the face all round");
+    ARA_PARAM(v, survey, "", "a full turn in place before each jump and on a level last member where the views left the face seen less than views.target_seen: the camera, looking ahead, sees the face all round");
+    ARA_PARAM(v, views, "", "where to look next on a level face (mission/views.hpp)");
+    ARA_PARAM(v, still_updates, "", "at every stop, once no wheel has moved a tick for 0.2 s, zero-velocity updates of the odometry (the gyro learns its bias: Odometry::still); off by default until measured against the batch (docs/mission.md)");
     ARA_PARAM(v, turn_clearance_m, "m", "of the feet's bodies from the drawn face's edges during a turn");
     ARA_PARAM(v, turn_rate, "rad/s", "the wheel speeds' commanded turn rate (the skid turns slower)");
     ARA_PARAM(v, turn_gain, "1/s", "on the heading error (gyro-fused odometry)");
