@@ -942,10 +942,16 @@ struct Executive::Impl {
   // ---- mobile: turning in place ----
   // The pair of feet skid-steers about the midpoint between them (foot B is |mobile.x| behind foot A):
   // foot A's pose after turning that midpoint by `a` from the odometry pose q.
-  control::Pose2 turned(const control::Pose2& q, double a) const {
-    const double half = -0.5 * p.jump.mobile.translation().x();  // foot A ahead of the midpoint
-    const double cx = q.x - half * std::cos(q.phi), cy = q.y - half * std::sin(q.phi);
-    return {cx + half * std::cos(q.phi + a), cy + half * std::sin(q.phi + a), q.phi + a};
+  control::Pose2 turned(const control::Pose2& q, double a) const { return foot_a_at(midpoint(q), q.phi + a); }
+  // The midpoint between the feet, about which a turn in place pivots, for foot A at q; and foot A's
+  // pose for a midpoint and heading (foot A is half of |mobile.x| ahead of it).
+  Eigen::Vector2d midpoint(const control::Pose2& q) const {
+    const double half = -0.5 * p.jump.mobile.translation().x();
+    return {q.x - half * std::cos(q.phi), q.y - half * std::sin(q.phi)};
+  }
+  control::Pose2 foot_a_at(const Eigen::Vector2d& mid, double phi) const {
+    const double half = -0.5 * p.jump.mobile.translation().x();
+    return {mid.x() + half * std::cos(phi), mid.y() + half * std::sin(phi), phi};
   }
   // Both feet's bodies over the drawn face (with turn_clearance_m) at every 5 degrees of the turn.
   bool turn_fits(int member, double dphi) const { return turn_fits(member, odometry.pose(), dphi); }
@@ -1065,16 +1071,6 @@ struct Executive::Impl {
         unseen.push_back(dm.T_world_member * Eigen::Vector3d(x, y, 0.0));
       }
     return unseen;
-  }
-  // The midpoint between the feet, about which a turn in place pivots, for foot A at q; and foot A's
-  // pose for a midpoint and heading.
-  Eigen::Vector2d midpoint(const control::Pose2& q) const {
-    const double half = -0.5 * p.jump.mobile.translation().x();
-    return {q.x - half * std::cos(q.phi), q.y - half * std::sin(q.phi)};
-  }
-  control::Pose2 foot_a_at(const Eigen::Vector2d& mid, double phi) const {
-    const double half = -0.5 * p.jump.mobile.translation().x();
-    return {mid.x() + half * std::cos(phi), mid.y() + half * std::sin(phi), phi};
   }
   // The way back from q to `home`: turn the midpoint towards home's, drive there, turn to home's
   // heading (nothing to drive when the midpoints are within 2 cm). Whether it all stays on the face.
