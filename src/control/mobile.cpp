@@ -10,6 +10,10 @@
 #include "ara/core/validate.hpp"
 
 namespace ara::control {
+
+namespace {
+constexpr double kBiasDrift = 1e-10;  // rad^2/s^3: the gyro's bias drifts slowly, if at all
+}  // namespace
 void DriveParams::validate() const {
   core::require_positive("drive.wheel_radius", wheel_radius);
   core::require_positive("drive.track", track);
@@ -44,7 +48,7 @@ void Odometry::reset_pose(const Pose2& start) {
 
 void Odometry::still(double gyro, double dt) {
   if (!(dt > 0) || !std::isfinite(gyro)) return;
-  P_(3, 3) += 1e-10 * dt;
+  P_(3, 3) += kBiasDrift * dt;
   const double S = P_(3, 3) + p_.gyro_noise * p_.gyro_noise;
   const Eigen::Vector4d K = P_.col(3) / S;
   x_ += K * (gyro - x_[3]);
@@ -96,7 +100,7 @@ void Odometry::update(long ticks_left, long ticks_right, double gyro, double dt)
   Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
   Q(0, 0) = Q(1, 1) = sd * sd;
   Q(2, 2) = sg * sg;
-  Q(3, 3) = 1e-10 * dt;  // the bias drifts slowly, if at all
+  Q(3, 3) = kBiasDrift * dt;
   P_ = F * P_ * F.transpose() + Q;
   // Correct the bias: the encoders' turn rate measures gyro - bias, unbiased but noisy.
   const double omega_enc = (d_r - d_l) / (p_.track * dt);

@@ -1037,12 +1037,13 @@ struct Executive::Impl {
   // reversing the skid jolts the feet.
   bool survey(int member) {
     if (!p.survey) return true;
-    int samples = 0;
-    const std::size_t unseen = unseen_on(member, samples).size();
-    if (p.views.enabled && samples > 0 && 1.0 - static_cast<double>(unseen) / samples >= p.views.target_seen) {
-      event(fmt::format("no survey: the map has seen {:.0f} % of '{}'", 100.0 * (1.0 - static_cast<double>(unseen) / samples),
-                        ex.drawing_.members[member].name));
-      return true;
+    if (p.views.enabled) {
+      int samples = 0;
+      const double seen = 1.0 - static_cast<double>(unseen_on(member, samples).size()) / std::max(1, samples);
+      if (samples > 0 && seen >= p.views.target_seen) {
+        event(fmt::format("no survey: the map has seen {:.0f} % of '{}'", 100.0 * seen, ex.drawing_.members[member].name));
+        return true;
+      }
     }
     return turn(member, 2 * std::numbers::pi, "survey");
   }
@@ -1072,28 +1073,34 @@ struct Executive::Impl {
       }
     return unseen;
   }
-  // The way back from q to `home`: turn the midpoint towards home's, drive there, turn to home's
-  // heading (nothing to drive when the midpoints are within 2 cm). Whether it all stays on the face.
-  bool way_back_fits(int member, const control::Pose2& q, const control::Pose2& home) const {
+  // The way back from q to `home`: turn the midpoint towards home's (`first`), drive `distance`
+  // there, turn to home's heading (`last`, from `bearing`); nothing to drive when the midpoints are
+  // within 2 cm (then only `last`, from q's heading).
+  struct WayBack {
+    double first = 0.0, distance = 0.0, bearing = 0.0, last = 0.0;
+  };
+  WayBack way_back(const control::Pose2& q, const control::Pose2& home) const {
     const Eigen::Vector2d d = midpoint(home) - midpoint(q);
-    if (d.norm() < 0.02) return turn_fits(member, q, control::wrap_angle(home.phi - q.phi));
+    if (d.norm() < 0.02) return {0.0, 0.0, q.phi, control::wrap_angle(home.phi - q.phi)};
     const double b = std::atan2(d.y(), d.x());
-    const double a1 = control::wrap_angle(b - q.phi);
-    if (!turn_fits(member, q, a1) || lane_length(member, world_of(turned(q, a1))) < d.norm() - 0.01) return false;
-    return turn_fits(member, foot_a_at(midpoint(home), b), control::wrap_angle(home.phi - b));
+    return {control::wrap_angle(b - q.phi), d.norm(), b, control::wrap_angle(home.phi - b)};
   }
-  // How far (rad) the way back from q to home turns.
+  // Whether the way back all stays on the face.
+  bool way_back_fits(int member, const control::Pose2& q, const control::Pose2& home) const {
+    const WayBack w = way_back(q, home);
+    if (w.distance == 0.0) return turn_fits(member, q, w.last);
+    if (!turn_fits(member, q, w.first) || lane_length(member, world_of(turned(q, w.first))) < w.distance - 0.01) return false;
+    return turn_fits(member, foot_a_at(midpoint(home), w.bearing), w.last);
+  }
+  // How far (rad) the way back turns.
   double way_back_turn(const control::Pose2& q, const control::Pose2& home) const {
-    const Eigen::Vector2d d = midpoint(home) - midpoint(q);
-    if (d.norm() < 0.02) return std::abs(control::wrap_angle(home.phi - q.phi));
-    const double b = std::atan2(d.y(), d.x());
-    return std::abs(control::wrap_angle(b - q.phi)) + std::abs(control::wrap_angle(home.phi - b));
+    const WayBack w = way_back(q, home);
+    return std::abs(w.first) + std::abs(w.last);
   }
   bool go_back(int member, const control::Pose2& home) {
-    const control::Pose2 q = odometry.pose();
-    const Eigen::Vector2d d = midpoint(home) - midpoint(q);
-    if (d.norm() >= 0.02) {
-      if (!turn(member, control::wrap_angle(std::atan2(d.y(), d.x()) - q.phi), "back to the views' start")) return false;
+    const WayBack w = way_back(odometry.pose(), home);
+    if (w.distance > 0.0) {
+      if (!turn(member, w.first, "back to the views' start")) return false;
       const control::Pose2 t = odometry.pose();
       const Eigen::Vector2d e = midpoint(home) - midpoint(t);
       const double along = e.dot(Eigen::Vector2d(std::cos(t.phi), std::sin(t.phi)));

@@ -96,6 +96,8 @@ std::optional<ViewMove> next_view(const std::vector<Eigen::Vector3d>& unseen, in
       for (double after : afters) {
         if (turn == 0.0 && k == 0 && after == 0.0) continue;
         if (after != 0.0 && !m.turn_fits(end, after)) continue;
+        const control::Pose2 last = after != 0.0 ? m.turned(end, after) : end;
+        if (std::abs(turn) + std::abs(after) + (m.return_turn ? m.return_turn(last) : 0.0) > m.turn_left + 1e-9) continue;
         // The samples the turn after shows that the turn and the drive did not (each counted once).
         int more = 0;
         if (after != 0.0) {
@@ -108,8 +110,6 @@ std::optional<ViewMove> next_view(const std::vector<Eigen::Vector3d>& unseen, in
         }
         const double total_s = seconds + turn_s(after);
         if (gain + more < need || (gain + more) / total_s <= best_score) continue;
-        const control::Pose2 last = after != 0.0 ? m.turned(end, after) : end;
-        if (std::abs(turn) + std::abs(after) + (m.return_turn ? m.return_turn(last) : 0.0) > m.turn_left + 1e-9) continue;
         if (m.can_return && !m.can_return(last)) continue;
         best_score = (gain + more) / total_s;
         best = ViewMove{turn, drive, after, gain + more, total_s};
