@@ -719,12 +719,18 @@ struct Executive::Impl {
     for (int attempt = 0; attempt <= p.jump.max_retries && alive && !faulted; ++attempt) {
       if (candidates.empty()) return finish(false, "no_landing", fmt::format("no landing candidate on '{}' in view ({})", rec.to, candidate_note));
       const auto t0 = Clock::now();
-      std::vector<planning::Mesh> env = environment_in(ex.drawing_, estimate());
-      const Eigen::Isometry3d T_base_world = estimate().inverse();
-      if (from_member >= 0)
-        register_to_plane(env[from_member], T_base_world * ex.drawing_.members[from_member].T_world_member, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
-      register_to_plane(env[target_member], T_base_world * ex.drawing_.members[target_member].T_world_member, candidates.front().pose.translation(),
-                        candidates.front().pose.linear().col(2));
+      // The drawn meshes in the base frame (foot A's), the standing member on foot A's sole plane and
+      // the target on the plane through (p, n).
+      auto environment = [&](const Eigen::Vector3d& p_target, const Eigen::Vector3d& n_target) {
+        std::vector<planning::Mesh> env = environment_in(ex.drawing_, estimate());
+        const Eigen::Isometry3d T_base_world = estimate().inverse();
+        if (from_member >= 0)
+          register_to_plane(env[from_member], T_base_world * ex.drawing_.members[from_member].T_world_member, Eigen::Vector3d::Zero(),
+                            Eigen::Vector3d::UnitZ());
+        register_to_plane(env[target_member], T_base_world * ex.drawing_.members[target_member].T_world_member, p_target, n_target);
+        return env;
+      };
+      const std::vector<planning::Mesh> env = environment(candidates.front().pose.translation(), candidates.front().pose.linear().col(2));
       const planning::JumpExecution plan = planning::execute_jump(robot, env, standing, candidates, p.jump, {}, p.seed + attempt);
       report().planning_ms += ms_since(t0);
       if (!plan) {
@@ -762,8 +768,23 @@ struct Executive::Impl {
       rec.T_world_b_landed = estimate() * robot.a_to_b.forward(q_land);
       event("foot B touched: both sensors confirm the contact");
       relax_chain();
+      // The follower planned again from the arm as seated, foot B where its sensors put it: the plan
+      // made before the flight starts where the landing was planned, up to degrees away, and the
+      // offset faded out over it is a path no collision check has seen. Only when no plan is found
+      // from here does the planned follower run, faded.
+      const kinematics::JointVector q_seated = body.arm->joint_angles();
+      const Eigen::Isometry3d T_ab = robot.a_to_b.forward(q_seated);
+      const auto t1 = Clock::now();
+      const planning::FollowerPlan again = planning::plan_follower(robot, environment(T_ab.translation(), T_ab.linear().col(2)), T_ab, standing,
+                                                                   candidates[plan.landed].surface, q_seated, p.jump, p.seed + 7919 * (attempt + 1));
+      report().planning_ms += ms_since(t1);
+      const planning::JumpPlanParams& pp = p.jump.landing.plan;
+      const planning::TimedTrajectory replanned =
+          again ? planning::time_parameterise(again.path, pp.max_velocity, pp.max_acceleration, pp.sample_period) : planning::TimedTrajectory{};
+      event(again ? std::string("the follower re-planned from the seated configuration")
+                  : "the follower could not be re-planned from the seated configuration (" + again.reason + "): the planned one, faded");
       if (!magnet(Foot::a, MagnetMode::released)) return finish(false, "standing_not_released", "foot A's array did not lift");
-      if (!follow("follower", *follower, Foot::a)) return finish(false, "motion", "the follower did not complete");
+      if (!follow("follower", again ? replanned : *follower, Foot::a)) return finish(false, "motion", "the follower did not complete");
       guarded_touchdown(Foot::a);  // short of the steel, the seat below finds no contact and holds (foot B stays touched)
       if (!seat(Foot::a)) return finish(false, "contact", "foot A's contact after the follower failed");
       const kinematics::JointVector q_follow = body.arm->joint_angles();

@@ -95,34 +95,54 @@ std::vector<JointVector> path_to_convenient(const kinematics::RobotModel& robot,
 // The follower's path and place (T_footB_footA) for each accepted candidate.
 using FollowerPaths = std::map<std::size_t, std::pair<std::vector<JointVector>, Eigen::Isometry3d>>;
 
-// The landing choice's further test: the follower's move for a planned landing, foot A lifted off the
-// old surface, then planned in foot B's frame (reversed chain) to its mobile-configuration place on
-// the landing surface. Fills `paths` for the candidates it accepts.
+// The landing choice's further test: the follower's move from a planned landing (plan_follower).
+// Fills `paths` for the candidates it accepts.
 LandingAcceptance follower_acceptance(const kinematics::RobotModel& robot, const std::vector<Mesh>& environment,
                                       const std::string& standing_surface, const std::vector<LandingCandidate>& candidates,
                                       const JumpExecutionParams& p, std::uint64_t seed, FollowerPaths& paths) {
   return [&robot, &environment, &standing_surface, &candidates, &p, seed, &paths](std::size_t i, const JumpPlan& plan) -> std::string {
-    const JumpPlanParams& pp = p.landing.plan;
-    const std::string& surface = candidates[i].surface;
-    const std::vector<Mesh> env_b = in_frame(environment, candidates[i].pose.inverse());
-    const CollisionChecker checker_b(robot, env_b, BaseFoot::b);
-    const auto it = std::find_if(env_b.begin(), env_b.end(), [&](const Mesh& m) { return m.name == surface; });
-    const std::vector<JointVector> lift = lift_off(robot.b_to_a, checker_b, plan.waypoints.back(), {surface, standing_surface}, pp);
-    if (lift.empty()) return "the follower cannot lift off its surface";
-    const Eigen::Isometry3d place = p.mobile.inverse();  // T_footB_footA of the mobile configuration
-    if (!footprint_on(*it, place, p.footprint_length, p.footprint_width))
-      return fmt::format("the follower's place ({:.2f}, {:.2f}) in the landing foot's frame is not on '{}'", place.translation().x(),
-                         place.translation().y(), surface);
-    const JumpPlan fp = plan_jump(robot, checker_b, lift.back(), place, {surface, surface}, pp, seed + 7 * i + 1);
-    if (!fp) return "the follower cannot follow: " + fp.reason;
-    std::vector<JointVector> path = lift;
-    path.insert(path.end(), fp.waypoints.begin() + 1, fp.waypoints.end());
-    paths[i] = {path, place};
+    const FollowerPlan fp = plan_follower(robot, environment, candidates[i].pose, standing_surface, candidates[i].surface,
+                                          plan.waypoints.back(), p, seed + 7 * i + 1);
+    if (!fp) return fp.reason;
+    paths[i] = {fp.path, fp.place};
     return {};
   };
 }
 
 }  // namespace
+
+FollowerPlan plan_follower(const kinematics::RobotModel& robot, const std::vector<Mesh>& environment, const Eigen::Isometry3d& T_footA_footB,
+                           const std::string& standing_surface, const std::string& landing_surface, const JointVector& q,
+                           const JumpExecutionParams& p, std::uint64_t seed) {
+  FollowerPlan out;
+  const JumpPlanParams& pp = p.landing.plan;
+  const std::vector<Mesh> env_b = in_frame(environment, T_footA_footB.inverse());
+  const auto it = std::find_if(env_b.begin(), env_b.end(), [&](const Mesh& m) { return m.name == landing_surface; });
+  if (it == env_b.end()) throw core::InputError(fmt::format("follower: no surface named '{}' in the environment", landing_surface));
+  if (std::none_of(env_b.begin(), env_b.end(), [&](const Mesh& m) { return m.name == standing_surface; }))
+    throw core::InputError(fmt::format("follower: no surface named '{}' in the environment", standing_surface));
+  const CollisionChecker checker_b(robot, env_b, BaseFoot::b);
+  const std::vector<JointVector> lift = lift_off(robot.b_to_a, checker_b, q, {landing_surface, standing_surface}, pp);
+  if (lift.empty()) {
+    out.reason = "the follower cannot lift off its surface";
+    return out;
+  }
+  out.place = p.mobile.inverse();  // T_footB_footA of the mobile configuration
+  if (!footprint_on(*it, out.place, p.footprint_length, p.footprint_width)) {
+    out.reason = fmt::format("the follower's place ({:.2f}, {:.2f}) in the landing foot's frame is not on '{}'", out.place.translation().x(),
+                             out.place.translation().y(), landing_surface);
+    return out;
+  }
+  const JumpPlan fp = plan_jump(robot, checker_b, lift.back(), out.place, {landing_surface, landing_surface}, pp, seed);
+  if (!fp) {
+    out.reason = "the follower cannot follow: " + fp.reason;
+    return out;
+  }
+  out.path = lift;
+  out.path.insert(out.path.end(), fp.waypoints.begin() + 1, fp.waypoints.end());
+  out.planned = true;
+  return out;
+}
 
 const char* to_string(JumpExecutionStatus status) {
   switch (status) {

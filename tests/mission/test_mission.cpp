@@ -353,16 +353,19 @@ TEST(Mission, StanceAndLandingsWithinTheArmsReach) {
 // Generated seed 2: the guarded touch-down and the compliant seat leave the arm 0.9 deg (j3) from
 // the landing as planned. The follower, started at its plan's first sample, jerked foot A along the
 // floor and pulled foot B's lower side 0.3 mm off the wall: a sensor_disagree hold (16 of seeds
-// 1-100 ended so). Each segment now starts from the measured angles, the offset faded out over it.
+// 1-100 ended so). Faded out over the planned follower, the offset made a path no collision check
+// had seen. The follower is now planned again from the seated arm: it starts where the arm is (an
+// offset of 0.1 deg or more would be an event) on a collision-checked path.
 TEST(Mission, TheFollowerStartsWhereTheArmIs) {
   const nlohmann::json j = completed_generated(2);
-  double faded = 0.0;
+  int replanned = 0, faded = 0;
   for (const auto& e : j["events"]) {
     const std::string what = e["what"].get<std::string>();
-    if (what.rfind("follower starts ", 0) == 0) faded = std::abs(std::stod(what.substr(16)));
+    replanned += what == "the follower re-planned from the seated configuration";
+    faded += what.rfind("follower starts ", 0) == 0;
   }
-  EXPECT_GT(faded, 0.3);  // deg: the offset that was a jerk
-  EXPECT_LT(faded, 3.0);
+  EXPECT_EQ(replanned, 1);
+  EXPECT_EQ(faded, 0);
 }
 
 // The swing foot comes down on its own sensors, not on the plan. Generated seed 33: the wall was

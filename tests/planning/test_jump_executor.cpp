@@ -211,3 +211,52 @@ TEST(JumpExecutor, BothFeetMustHaveSteelUnderThem) {
   EXPECT_EQ(none.status, JumpExecutionStatus::not_started);
   EXPECT_TRUE(none.log.empty());
 }
+
+// The follower planned from the landing as seated, not as planned: foot B's guarded touch-down and
+// compliant seat leave it millimetres and a degree or two from the plan, the arm degrees away. The
+// path starts exactly at the seated angles, is collision-free at the dense resolution in foot B's
+// frame, ends at the mobile configuration's place, and is the same for the same seed.
+TEST(JumpExecutor, TheFollowerIsPlannedFromTheLandingAsSeated) {
+  const auto cands = candidates();
+  const JumpExecution ex = execute_jump(robot(), scene(), "floor", cands, {}, {}, 3);
+  ASSERT_EQ(ex.status, JumpExecutionStatus::jumped);
+  const JointVector q_plan = ex.segments[2].trajectory.q.back();
+  const Eigen::Isometry3d seated = cands[0].pose * Eigen::Translation3d(0.008, 0.002, 0) * Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitZ());
+  const kinematics::IkResult ik = kinematics::IkSolver(robot().a_to_b).solve(seated, q_plan);
+  ASSERT_EQ(ik.status, kinematics::IkStatus::ok) << ik.reason;
+  EXPECT_GT((ik.q - q_plan).cwiseAbs().maxCoeff(), 0.5 * std::numbers::pi / 180);  // the planned follower would start degrees away
+
+  const FollowerPlan fp = plan_follower(robot(), scene(), seated, "floor", "target", ik.q, {}, 5);
+  ASSERT_TRUE(fp) << fp.reason;
+  EXPECT_TRUE(fp.reason.empty());
+  EXPECT_EQ((fp.path.front() - ik.q).norm(), 0.0);
+  EXPECT_LT(kinematics::pose_error(robot().b_to_a.forward(fp.path.back()), fp.place).position, 1e-5);
+  EXPECT_LT(kinematics::pose_error(robot().b_to_a.forward(fp.path.back()), fp.place).rotation, 1e-5);
+  EXPECT_LT(kinematics::pose_error(fp.place, JumpExecutionParams{}.mobile.inverse()).position, 1e-12);
+  // Collision-free in foot B's frame: the lift (foot A may touch the floor it leaves), then the rest
+  // (foot A may touch only the target it comes down on).
+  std::vector<Mesh> env_b = scene();
+  for (auto& m : env_b)
+    for (auto& v : m.vertices) v = seated.inverse() * v;
+  const CollisionChecker checker_b(robot(), env_b, BaseFoot::b);
+  const std::size_t lift = static_cast<std::size_t>(JumpPlanParams{}.approach_steps) + 1;
+  ASSERT_GT(fp.path.size(), lift);
+  EXPECT_TRUE(dense_check(checker_b, {fp.path.begin(), fp.path.begin() + lift}, {"target", "floor"}, 0.005));
+  EXPECT_TRUE(dense_check(checker_b, {fp.path.begin() + lift - 1, fp.path.end()}, {"target", "target"}, 0.005));
+  // The lift raises foot A along its sole's normal by the stand-off.
+  const Eigen::Isometry3d a0 = robot().b_to_a.forward(fp.path.front()), a1 = robot().b_to_a.forward(fp.path[lift - 1]);
+  EXPECT_NEAR((a0.inverse() * a1).translation().z(), JumpPlanParams{}.standoff, 1e-4);
+
+  const FollowerPlan again = plan_follower(robot(), scene(), seated, "floor", "target", ik.q, {}, 5);
+  ASSERT_EQ(again.path.size(), fp.path.size());
+  for (std::size_t i = 0; i < fp.path.size(); ++i) EXPECT_EQ((again.path[i] - fp.path[i]).norm(), 0.0);
+
+  // No room for foot A on a target just big enough for foot B; unknown surfaces throw.
+  const Eigen::Vector3d c = cands[0].pose.translation();
+  const std::vector<Mesh> small = {scene()[0], sim::mesh_of(world::plate("target", Eigen::Isometry3d(Eigen::Translation3d(c)), 0.32, 0.32, 0.01))};
+  const FollowerPlan none = plan_follower(robot(), small, seated, "floor", "target", ik.q, {}, 5);
+  EXPECT_FALSE(none);
+  EXPECT_NE(none.reason.find("is not on 'target'"), std::string::npos) << none.reason;
+  EXPECT_THROW(plan_follower(robot(), scene(), seated, "nowhere", "target", ik.q, {}, 5), core::InputError);
+  EXPECT_THROW(plan_follower(robot(), scene(), seated, "floor", "nowhere", ik.q, {}, 5), core::InputError);
+}

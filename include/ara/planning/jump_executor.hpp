@@ -48,6 +48,26 @@ struct JumpExecutionParams {
 /// when there is none (a robot model that cannot fold into it).
 kinematics::JointVector mobile_configuration(const kinematics::RobotModel& robot, const JumpExecutionParams& params);
 
+/// The follower's move, planned: foot A's path from the landing, starting at the arm's angles there.
+struct FollowerPlan {
+  bool planned = false;
+  explicit operator bool() const { return planned; }
+  std::string reason;                          // why not, when not planned
+  std::vector<kinematics::JointVector> path;   // from q: foot A lifted off, then RRT-Connect to its place
+  Eigen::Isometry3d place = Eigen::Isometry3d::Identity();  // T_footB_footA where it ends (params.mobile^-1)
+};
+
+/// Plans the follower with foot B standing at `T_footA_footB` in `environment`'s frame (foot A's, as
+/// for execute_jump) and the arm at `q`: the landing as planned, or as measured once foot B is seated
+/// (a guarded touch-down and a compliant seat leave it a few degrees from the plan). Foot A is lifted
+/// straight off `standing_surface` by the stand-off, then planned in foot B's frame (the reversed
+/// chain, checked densely) to its mobile-configuration place, which must lie on `landing_surface`.
+/// Bounded and seeded: the same input gives the same path at any load. Never throws for a follower
+/// that cannot be planned (the reason says why); InputError for a surface not in `environment`.
+FollowerPlan plan_follower(const kinematics::RobotModel& robot, const std::vector<Mesh>& environment, const Eigen::Isometry3d& T_footA_footB,
+                           const std::string& standing_surface, const std::string& landing_surface, const kinematics::JointVector& q,
+                           const JumpExecutionParams& params, std::uint64_t seed);
+
 /// What the robot reports while the executor waits in `phase` (the `visit`-th time, from 0): the
 /// model returns `nominal` for success or a failure event (timeout, contact_not_confirmed, a
 /// magnet's sensors disagreeing, a grip lost, a slip, power lost). The default model always returns `nominal`.
