@@ -6,9 +6,10 @@ target_link_libraries(ara_bench PUBLIC ara::world ara::perception ara::kinematic
 target_include_directories(ara_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # The inspection CNN's data, benchmark and map evaluation: apart, so that only what uses libtorch links it.
-add_library(ara_bench_inspection seg_data.cpp)
+add_library(ara_bench_inspection seg_data.cpp seg_appearance.cpp)
 target_include_directories(ara_bench_inspection PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ara_bench_inspection PUBLIC ara_bench ara::inspection PRIVATE ara_warnings fmt::fmt)
+target_link_libraries(ara_bench_inspection PUBLIC ara_bench ara::inspection PRIVATE ara_warnings fmt::fmt opencv_core opencv_imgproc opencv_imgcodecs)
+target_include_directories(ara_bench_inspection SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # The mission on the MuJoCo robot and its evaluation against the truth (ara mission).
 add_library(ara_bench_mission mission_run.cpp generated.cpp)

@@ -67,7 +67,7 @@ core::CameraIntrinsics inspection_intrinsics() {
   return K;
 }
 
-inspection::SegSample render_seg_sample(std::mt19937_64& rng, const std::string& name) {
+inspection::SegSample render_seg_sample(std::mt19937_64& rng, const std::string& name, SegAppearance appearance) {
   auto u = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
   world::World w;
   std::vector<core::Polygon2> holes;
@@ -90,10 +90,23 @@ inspection::SegSample render_seg_sample(std::mt19937_64& rng, const std::string&
   const Eigen::Vector3d eye = target + d * Eigen::Vector3d(std::sin(tilt) * std::cos(az), std::sin(tilt) * std::sin(az), std::cos(tilt));
   const double roll = u(-kPi, kPi);
   const Eigen::Isometry3d T_world_camera = core::look_at(eye, target, Eigen::Vector3d(std::cos(roll), std::sin(roll), 0.3));
-  const world::RgbdFrame f = camera.render(T_world_camera, rng());
+  const std::uint64_t frame_seed = rng();
+  const world::RgbdFrame f = camera.render(T_world_camera, frame_seed);
   inspection::SegSample s;
   s.name = name;
   s.image = f.rgb;
+  if (appearance != SegAppearance::rendered) {
+    // The decals' pixels: where the view without them differs.
+    std::vector<std::uint8_t> decal(f.label.size(), 0);
+    if (!w.markers.empty()) {
+      world::World bare = w;
+      bare.markers.clear();
+      const world::RgbdFrame g = world::RgbdCamera(bare, inspection_camera()).render(T_world_camera, frame_seed);
+      for (std::size_t i = 0; i < decal.size(); ++i)
+        decal[i] = !std::equal(f.rgb.data.begin() + 3 * i, f.rgb.data.begin() + 3 * i + 3, g.rgb.data.begin() + 3 * i);
+    }
+    repaint(s.image, f.label, decal, appearance == SegAppearance::randomised ? training_style() : held_out_style(), rng);
+  }
   relight(s.image, rng);
   s.mask = defect_mask(f, f.rgb.width, f.rgb.height);
   return s;
@@ -104,11 +117,11 @@ nlohmann::json generate_seg_dataset(const std::string& dir, const SegDataOptions
   std::mt19937_64 rng(o.seed);
   double defect = 0;
   for (int i = 0; i < o.count; ++i) {
-    const inspection::SegSample s = render_seg_sample(rng, fmt::format("s{}_{:05d}", o.seed, i));
+    const inspection::SegSample s = render_seg_sample(rng, fmt::format("s{}_{:05d}", o.seed, i), o.appearance);
     defect += static_cast<double>(std::count(s.mask.data.begin(), s.mask.data.end(), 255)) / static_cast<double>(s.mask.data.size());
     inspection::write_seg_sample(dir, s);
   }
-  return {{"images", o.count}, {"defect_fraction", defect / o.count}, {"seed", o.seed}, {"dir", dir}};
+  return {{"images", o.count}, {"defect_fraction", defect / o.count}, {"seed", o.seed}, {"appearance", to_string(o.appearance)}, {"dir", dir}};
 }
 
 nlohmann::json bench_segment(const SegBenchOptions& o) {

@@ -11,6 +11,7 @@
 #include "ara/inspection/dataset.hpp"
 #include "ara/inspection/segnet.hpp"
 #include "ara/world/world.hpp"
+#include "seg_appearance.hpp"
 
 namespace ara::bench {
 
@@ -20,12 +21,15 @@ core::CameraIntrinsics inspection_intrinsics();
 struct SegDataOptions {
   int count = 600;
   std::uint64_t seed = 1;
+  SegAppearance appearance = SegAppearance::rendered;
 };
 
 /// One rendered view of a random corroded scene (a plate, sometimes a second member across it,
 /// bolt holes or an ArUco decal), from 0.3-0.9 m at up to 55 deg off the normal, under a random lighting
-/// (gain, white balance, gamma, head-lamp fall-off); the mask is the renderer's exact label.
-inspection::SegSample render_seg_sample(std::mt19937_64& rng, const std::string& name);
+/// (gain, white balance, gamma, head-lamp fall-off); the mask is the renderer's exact label. With
+/// an appearance other than `rendered`, repainted in that style (seg_appearance.hpp) before the
+/// lighting: the same rng gives the same scene, view and mask in every appearance.
+inspection::SegSample render_seg_sample(std::mt19937_64& rng, const std::string& name, SegAppearance appearance = SegAppearance::rendered);
 
 /// Writes `count` samples to DIR/images and DIR/masks; returns {"images", "defect_fraction", "seed"}.
 nlohmann::json generate_seg_dataset(const std::string& dir, const SegDataOptions& options);

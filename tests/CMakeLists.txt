@@ -18,7 +18,7 @@ ara_test(localization SOURCES localization/test_localization.cpp DEPS ara::bench
 target_include_directories(test_localization SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 ara_test(control SOURCES control/test_pid.cpp control/test_mobile.cpp control/test_magnet.cpp DEPS ara::sim)
 ara_test(planning SOURCES planning/test_jump_sequence.cpp planning/test_collision.cpp planning/test_jump_planner.cpp planning/test_landing.cpp planning/test_jump_executor.cpp DEPS ara::world ara::bench ara::sim)
-ara_test(inspection SOURCES inspection/test_inspection.cpp)
+ara_test(inspection SOURCES inspection/test_inspection.cpp inspection/test_appearance.cpp DEPS ara_bench_inspection)
 ara_test(sim SOURCES sim/test_sim.cpp DEPS ara::world)
 # The searches give the same answers beside two busy processes as on a quiet machine (alone: it
 # makes its own load).

@@ -22,6 +22,7 @@ namespace {
 void add_make_seg_data_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   struct DataArgs {
     std::string out;
+    std::string appearance = "rendered";
     bench::SegDataOptions o;
   };
   auto d = std::make_shared<DataArgs>();
@@ -29,8 +30,12 @@ void add_make_seg_data_verb(CLI::App& app, Output& out, std::function<void()>& r
   make->add_option("--out", d->out, "output directory")->required();
   make->add_option("--count", d->o.count, "images")->capture_default_str()->check(CLI::Range(1, 1000000));
   make->add_option("--seed", d->o.seed, "scene, view and lighting seed")->capture_default_str();
+  make->add_option("--appearance", d->appearance, "rendered (the renderer's colours), randomised (the training style of domain randomisation) or held_out (a style with other statistics)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"rendered", "randomised", "held_out"}));
   make->callback([d, &out, &run] {
     run = [d, &out] {
+      d->o.appearance = bench::seg_appearance_from(d->appearance);
       const nlohmann::json r = bench::generate_seg_dataset(d->out, d->o);
       out.emit(r, fmt::format("{} images of {}x{} in {} (defect pixels {:.1f} %)", d->o.count, bench::inspection_intrinsics().width,
                               bench::inspection_intrinsics().height, d->out, 100 * r["defect_fraction"].get<double>()));

@@ -304,9 +304,9 @@ struct RgbdCamera::Impl {
     const double tone = FaceTexture::tone_of(texel);
     defect = FaceTexture::is_defect(texel);
     if (defect)
-      albedo = Eigen::Vector3d(150, 72, 30) * (0.65 + 0.7 * tone);  // rust: red-brown, strongly mottled
+      albedo = Eigen::Vector3d(kRustAlbedo[0], kRustAlbedo[1], kRustAlbedo[2]) * (0.65 + 0.7 * tone);  // rust: red-brown, strongly mottled
     else
-      albedo = Eigen::Vector3d(118, 124, 130) * (0.9 + 0.2 * tone);  // grey paint, faintly mottled
+      albedo = Eigen::Vector3d(kPaintAlbedo[0], kPaintAlbedo[1], kPaintAlbedo[2]) * (0.9 + 0.2 * tone);  // grey paint, faintly mottled
   }
 };
 

@@ -148,6 +148,10 @@ struct CameraModel {
 /// Ground-truth label of a pixel as written to labels PNGs: bits 0-14 member index + 1 (0: nothing
 /// hit), bit 15 set where the hit is on corroded steel.
 inline constexpr std::uint16_t kDefectBit = 0x8000;
+/// The albedos the renderer paints (RGB, 0-255, at a mid tone): rust red-brown, paint grey. A
+/// data generator that repaints a view (domain randomisation) reads the shading against them.
+inline constexpr double kRustAlbedo[3] = {150, 72, 30};
+inline constexpr double kPaintAlbedo[3] = {118, 124, 130};
 
 struct RgbdFrame {
   core::Cloud cloud;                 // organised, optical frame, NaN where invalid
