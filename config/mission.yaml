@@ -47,7 +47,7 @@ mission:  # the autonomous mission (Fig. 1)
     turn_accel: 0.5                       # [rad/s^2] the commanded turn rate's ramp
     turn_tolerance_rad: 0.02              # the heading is reached
     turn_frame_rad: 0.35                  # a frame every this much turn
-    turn_timeout_s: 60                    # [s] per turn
+    turn_timeout_s: 60                    # [s] per half turn, and no less for a smaller one (the skid turns 360 deg in 53-60 s on the generated floors: a full turn gets twice this)
     turn_position_sigma_m: 0.01           # [m] of foot A's position set from a turn's geometry
     max_candidates: 40                    # landings handed to the landing choice: those within the arm's reach first, each group best first
     reach_ik_attempts: 20                 # IK restarts of the reach check (landing and stand-off within the joint limits) that orders the landings and chooses the stance

@@ -1014,7 +1014,8 @@ struct Executive::Impl {
     double done = 0.0, last_frame = 0.0, phi = q0.phi;  // turned so far (unwrapped), rad
     double omega = 0.0;                                  // commanded turn rate, ramped
     bool reached = false;
-    while (alive && !faulted && now() - t0 < p.turn_timeout_s) {
+    const double timeout = p.turn_timeout_s * std::max(1.0, std::abs(dphi) / std::numbers::pi);
+    while (alive && !faulted && now() - t0 < timeout) {
       if (!wait(dt)) break;
       odometry_step(dt);
       if (!magnets_healthy()) break;

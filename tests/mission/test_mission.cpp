@@ -350,6 +350,22 @@ TEST(Mission, StanceAndLandingsWithinTheArmsReach) {
   EXPECT_GE(reachable, 6);
 }
 
+// Generated seed 41: the survey's full turn in place took 74 s of skid. With 60 s per turn it
+// stopped at 297 deg, facing 63 deg away from the wall, whose plane the fresh frame then did not
+// hold: stuck (4 of seeds 1-200 ended so). A full turn now has twice a half turn's time.
+TEST(Mission, TheSurveyTurnsAllTheWayRound) {
+  const nlohmann::json j = completed_generated(41);
+  double turned = 0.0;
+  int timed_out = 0;
+  for (const auto& e : j["events"]) {
+    const std::string what = e["what"].get<std::string>();
+    if (what.rfind("survey: turned ", 0) == 0) turned = std::stod(what.substr(15));
+    timed_out += what.find("(timed out)") != std::string::npos;
+  }
+  EXPECT_GT(turned, 358.0);
+  EXPECT_EQ(timed_out, 0);
+}
+
 // Generated seed 2: the guarded touch-down and the compliant seat leave the arm 0.9 deg (j3) from
 // the landing as planned. The follower, started at its plan's first sample, jerked foot A along the
 // floor and pulled foot B's lower side 0.3 mm off the wall: a sensor_disagree hold (16 of seeds

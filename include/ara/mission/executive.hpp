@@ -129,7 +129,7 @@ struct MissionParams {
     ARA_PARAM(v, turn_accel, "rad/s^2", "the commanded turn rate's ramp");
     ARA_PARAM(v, turn_tolerance_rad, "", "the heading is reached");
     ARA_PARAM(v, turn_frame_rad, "", "a frame every this much turn");
-    ARA_PARAM(v, turn_timeout_s, "s", "per turn");
+    ARA_PARAM(v, turn_timeout_s, "s", "per half turn, and no less for a smaller one (the skid turns 360 deg in 53-60 s on the generated floors: a full turn gets twice this)");
     ARA_PARAM(v, turn_position_sigma_m, "m", "of foot A's position set from a turn's geometry");
     ARA_PARAM(v, max_candidates, "", "landings handed to the landing choice: those within the arm's reach first, each group best first");
     ARA_PARAM(v, reach_ik_attempts, "", "IK restarts of the reach check (landing and stand-off within the joint limits) that orders the landings and chooses the stance");
