@@ -181,15 +181,14 @@ void repaint(core::RgbImage& image, const std::vector<std::uint16_t>& label, con
     for (int k = 0; k < count; ++k) {
       const std::size_t from = rusty[std::uniform_int_distribution<std::size_t>(0, rusty.size() - 1)(r)];
       const double length = streak_length * std::uniform_real_distribution<double>(0.3, 1.0)(r);
-      const double* tint = &out[3 * from];
-      const double tint_c[3] = {tint[0], tint[1], tint[2]};
+      const double* tint = &out[3 * from];  // a rust pixel: the stains never change one
       for (double t = 1; t < length; t += 1) {
         const int x = static_cast<int>(from % W + t * dx), y = static_cast<int>(from / W + t * dy);
         if (x < 0 || y < 0 || x >= W || y >= H) break;
         const std::size_t j = static_cast<std::size_t>(y) * W + x;
         if ((label[j] & 0x7FFF) == 0 || (label[j] & world::kDefectBit) || decal[j]) continue;
         const double a = streak_alpha * (1 - t / length);
-        for (int c = 0; c < 3; ++c) out[3 * j + c] = (1 - a) * out[3 * j + c] + a * tint_c[c];
+        for (int c = 0; c < 3; ++c) out[3 * j + c] = (1 - a) * out[3 * j + c] + a * tint[c];
       }
     }
   }

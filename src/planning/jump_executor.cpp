@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -92,8 +93,8 @@ std::vector<JointVector> path_to_convenient(const kinematics::RobotModel& robot,
   return to_conv;
 }
 
-// The follower's path and place (T_footB_footA) for each accepted candidate.
-using FollowerPaths = std::map<std::size_t, std::pair<std::vector<JointVector>, Eigen::Isometry3d>>;
+// The follower's plan for each accepted candidate.
+using FollowerPaths = std::map<std::size_t, FollowerPlan>;
 
 // The landing choice's further test: the follower's move from a planned landing (plan_follower).
 // Fills `paths` for the candidates it accepts.
@@ -101,10 +102,10 @@ LandingAcceptance follower_acceptance(const kinematics::RobotModel& robot, const
                                       const std::string& standing_surface, const std::vector<LandingCandidate>& candidates,
                                       const JumpExecutionParams& p, std::uint64_t seed, FollowerPaths& paths) {
   return [&robot, &environment, &standing_surface, &candidates, &p, seed, &paths](std::size_t i, const JumpPlan& plan) -> std::string {
-    const FollowerPlan fp = plan_follower(robot, environment, candidates[i].pose, standing_surface, candidates[i].surface,
-                                          plan.waypoints.back(), p, seed + 7 * i + 1);
+    FollowerPlan fp = plan_follower(robot, environment, candidates[i].pose, standing_surface, candidates[i].surface, plan.waypoints.back(), p,
+                                    seed + 7 * i + 1);
     if (!fp) return fp.reason;
-    paths[i] = {fp.path, fp.place};
+    paths[i] = std::move(fp);
     return {};
   };
 }
@@ -210,7 +211,7 @@ JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vecto
                                   excluded);
         if (ex.landing) {
           ex.landed = ex.landing.chosen;
-          ex.follower_target = follower_of.at(ex.landed).second;
+          ex.follower_target = follower_of.at(ex.landed).place;
           feed(JumpEvent::plan_ok, fmt::format("landing on candidate {}", ex.landed));
         } else {
           const bool ik = ex.landing.status == LandingChoiceStatus::unreachable;
@@ -247,7 +248,7 @@ JumpExecution execute_jump(const kinematics::RobotModel& robot, const std::vecto
         feed(reported(s.phase, JumpEvent::standing_confirmed));
         break;
       case JumpPhase::following:
-        segment("follower", BaseFoot::b, follower_of.at(ex.landed).first);
+        segment("follower", BaseFoot::b, follower_of.at(ex.landed).path);
         feed(reported(s.phase, JumpEvent::motion_done));
         break;
       case JumpPhase::securing_follower:
