@@ -482,6 +482,7 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
       {"jumps", {{"attempted", rep.jumps.size()}, {"succeeded", succeeded}, {"list", jumps}}},
       {"localization_error_mm", {{"median", median(loc)}, {"max", loc.empty() ? 0.0 : *std::max_element(loc.begin(), loc.end())}, {"samples", loc.size()}}},
       {"marker_fixes", rep.marker_fixes},
+      {"edge_fixes", rep.edge_fixes},
       {"frames", rep.frames},
       {"camera_mount",
        {{"frames", rep.mount_calibration_frames},

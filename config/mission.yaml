@@ -10,6 +10,26 @@ mission:  # the autonomous mission (Fig. 1)
     magnet_timeout_s: 3                   # [s] for an array to report the commanded mode
     marker_sigma_xy: 0.004                # [m] a marker fix's standard deviation
     marker_sigma_phi: 0.01                # [rad]
+    edge_fixes: true                      # every frame, the edges of the face the robot stands on, as the camera sees them, matched to the drawing's (localization/edge_matcher.hpp) and fused into the odometry along what they fix
+    edges:  # the standing plane's edges in the depth frame (perception/plane_edges.hpp)
+      stride: 2                           # [px] every stride-th pixel of every stride-th row is classified
+      run: 3                              # samples on the plane, then this many off it, along a row or column, make an edge
+      on_tolerance_m: 0.012               # [m] a return this close to the plane is on it
+      behind_m: 0.02                      # [m] a return this much deeper than the plane's point passed it (off the steel)
+    edge_match:  # their match to the drawn face's edges
+      gate_m: 0.04                        # [m] a seen point farther than this from every drawn edge (as the estimate puts it) is not one of them
+      max_angle_deg: 45                   # [deg] between the direction in which the steel was seen to end and a drawn edge's outward normal, for the two to pair
+      huber_m: 0.004                      # [m] residuals beyond this weigh less (Huber)
+      point_sigma_m: 0.004                # [m] one seen point's standard deviation across its edge
+      independent_points: 40              # the points of one frame count as at most this many independent ones (neighbours share their errors)
+      iterations: 10                      # Gauss-Newton steps, each pairing the points again
+      min_points: 30                      # paired points below which a frame says nothing
+      heading_length_m: 0.5               # [m] a heading error counts as its arc at this distance when the fixed directions are chosen
+      min_sigma_m: 0.005                  # [m] no direction is known better than this (the drawing's own accuracy; the heading: this over heading_length_m)
+      max_sigma_m: 0.02                   # [m] a direction known worse than this is left to the odometry
+      max_correction_m: 0.04              # [m] a match that moves the estimate farther is refused (a wrong pairing)
+      max_correction_rad: 0.05            # [rad]
+      max_rms_m: 0.004                    # [m] a match whose paired points lie farther from their edges (rms) is refused: some of them are not the drawn edges (a stain without returns, another member's edge)
     member_tolerance_m: 0.03              # [m] how far off a drawn face a perceived point may be and still be on it
     map_cell_m: 0.01                      # [m] defect-map cell
     plane_tolerance_m: 0.012              # [m] a depth point this close to a perceived plane is on it (for the map)
@@ -49,6 +69,7 @@ mission:  # the autonomous mission (Fig. 1)
     turn_frame_rad: 0.35                  # a frame every this much turn
     turn_timeout_s: 60                    # [s] per half turn, and no less for a smaller one (the skid turns 360 deg in 53-60 s on the generated floors: a full turn gets twice this)
     turn_position_sigma_m: 0.01           # [m] of foot A's position set from a turn's geometry
+    turn_pivot_offset_m: 0.01             # [m] the skid turns about a point this far from the feet's midpoint, on the inside of the turn (measured on the simulated robot: 8-11 mm, both ways round, docs/mission.md); a real robot's is measured the same way
     max_candidates: 40                    # landings handed to the landing choice: those within the arm's reach first, each group best first
     reach_ik_attempts: 20                 # IK restarts of the reach check (landing and stand-off within the joint limits) that orders the landings and chooses the stance
     stance_step_m: 0.02                   # [m] where foot A stops before a jump: searched in these steps along the lane that is left

@@ -69,6 +69,34 @@ void Odometry::correct(const Pose2& z, double sigma_xy, double sigma_phi) {
   P_ = (Eigen::Matrix4d::Identity() - K * H) * P_;
 }
 
+void Odometry::turn_in_place(long ticks_left, long ticks_right, double gyro, double dt) {
+  if (!(dt > 0) || !std::isfinite(gyro)) return;
+  last_l_ = ticks_left, last_r_ = ticks_right;
+  const double dphi = (gyro - x_[3]) * dt;
+  x_[2] = wrap_angle(x_[2] + dphi);
+  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+  F(2, 3) = -dt;
+  const double sg = p_.gyro_noise * dt;
+  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+  Q(2, 2) = sg * sg;
+  Q(3, 3) = kBiasDrift * dt;
+  P_ = F * P_ * F.transpose() + Q;
+}
+
+void Odometry::correct_along(const Pose2& z, const std::vector<Eigen::Vector3d>& rows, const std::vector<double>& sigmas) {
+  if (!std::isfinite(z.x) || !std::isfinite(z.y) || !std::isfinite(z.phi)) return;
+  for (std::size_t k = 0; k < rows.size() && k < sigmas.size(); ++k) {
+    if (!rows[k].allFinite() || !(sigmas[k] > 0) || !std::isfinite(sigmas[k]) || rows[k].squaredNorm() == 0.0) continue;
+    const Eigen::Vector4d h(rows[k][0], rows[k][1], rows[k][2], 0.0);
+    const double r = h[0] * (z.x - x_[0]) + h[1] * (z.y - x_[1]) + h[2] * wrap_angle(z.phi - x_[2]);
+    const double S = h.dot(P_ * h) + sigmas[k] * sigmas[k];
+    const Eigen::Vector4d K = P_ * h / S;
+    x_ += K * r;
+    x_[2] = wrap_angle(x_[2]);
+    P_ = (Eigen::Matrix4d::Identity() - K * h.transpose()) * P_;
+  }
+}
+
 void Odometry::move_by(double dx, double dy, double sigma_m) {
   if (!std::isfinite(dx) || !std::isfinite(dy) || !std::isfinite(sigma_m)) return;
   x_[0] += dx;

@@ -132,6 +132,7 @@ void MissionParams::validate() const {
   core::require_positive("mission.turn_frame_rad", turn_frame_rad);
   core::require_positive("mission.turn_timeout_s", turn_timeout_s);
   core::require_positive("mission.turn_position_sigma_m", turn_position_sigma_m);
+  core::require_in_range("mission.turn_pivot_offset_m", turn_pivot_offset_m, -0.1, 0.1);
   core::require_non_negative("mission.guard_settle_s", guard_settle_s);
   core::require_non_negative("mission.standoff_m", standoff_m);
   core::require_positive("mission.sensor_spacing_m", sensor_spacing_m);
@@ -144,6 +145,8 @@ void MissionParams::validate() const {
   core::require_in_range("mission.max_jumps", max_jumps, 0, 1000);
   core::require_positive("mission.max_sim_time_s", max_sim_time_s);
   views.validate();
+  edges.validate();
+  edge_match.validate();
   if (camera.width % 2 || camera.height % 2) throw core::ParameterError(fmt::format("mission.camera: the image size {}x{} must be even (the CNN sees it halved)", camera.width, camera.height));
 }
 
@@ -166,6 +169,7 @@ struct Executive::Impl {
   kinematics::JointVector mobile_q;  // the arm's angles in the mobile configuration: the reach check's first seed
   double reach_radius = 0.0;         // m, no foot B pose farther from foot A is within the arm's reach
   Eigen::Isometry3d T_base_camera = Eigen::Isometry3d::Identity();  // the last frame's mount, as corrected
+  int standing = -1;                 // the drawn member foot A stands on (-1 before the first frame places it)
 
   Impl(Executive& e, hal::Robot b, const kinematics::RobotModel& r, MissionParams params, const inspection::Segmenter* s,
        const Eigen::Isometry3d& start)
@@ -272,6 +276,12 @@ struct Executive::Impl {
     const hal::WheelTicks k = body.drive->ticks(Foot::a);
     odometry.update(static_cast<long>(k.left), static_cast<long>(k.right), body.imu->read().angular_rate.z(), dt);
   }
+  // A step of a turn in place: the heading from the gyro, the position from the turn's geometry
+  // (follow_turn), not from the skidding wheels.
+  void turn_step(double dt) {
+    const hal::WheelTicks k = body.drive->ticks(Foot::a);
+    odometry.turn_in_place(static_cast<long>(k.left), static_cast<long>(k.right), body.imu->read().angular_rate.z(), dt);
+  }
   // One odometry step with the wheels commanded to stop (with still_updates): once no wheel of
   // either foot has moved a tick for still_after_s, the robot is at rest and the step is a
   // zero-velocity update (the gyro learns its bias: Odometry::still); before that, a plain step (the
@@ -325,6 +335,50 @@ struct Executive::Impl {
       event(fmt::format("marker fix: {:.1f} mm from the odometry", 1e3 * std::hypot(z.x - before.x, z.y - before.y)));
   }
 
+  // The edges of the face foot A stands on, as this frame sees them, matched to the drawing's
+  // (localization/edge_matcher.hpp) and fused along what they fix. The standing plane is the base
+  // plane: the mount is calibrated onto it. A face that is not this plane in the drawing (off by
+  // more than 8 deg) is not matched.
+  void edge_fix(const hal::DepthFrame& f) {
+    if (!p.edge_fixes || standing < 0) return;
+    const auto t0 = Clock::now();
+    const DrawnMember& dm = ex.drawing_.members[standing];
+    const Eigen::Isometry3d T_plane_member = T_world_surface.inverse() * dm.T_world_member;
+    if (T_plane_member.linear()(2, 2) < std::cos(8.0 * std::numbers::pi / 180)) return;
+    const Eigen::Isometry3d T_camera_base = f.T_base_camera.inverse();
+    const double lo = p.perception.preprocess.pass_axis == 2 ? p.perception.preprocess.pass_min : 0.0;
+    const double hi = p.perception.preprocess.pass_axis == 2 ? p.perception.preprocess.pass_max : 1e9;
+    std::vector<perception::PlaneEdgePoint> seen_c;
+    try {
+      seen_c = perception::plane_edges(f.cloud, p.camera, T_camera_base * Eigen::Vector3d(0, 0, p.perception.base_height),
+                                       T_camera_base.linear().col(2), lo, hi, p.edges);
+    } catch (const core::InputError&) {
+      return;  // a frame not at the camera's size: no edges, the marker and odometry stand
+    }
+    std::vector<localization::SeenEdge> seen;
+    seen.reserve(seen_c.size());
+    for (const auto& e : seen_c) {
+      const Eigen::Vector3d q = f.T_base_camera * e.p, d = f.T_base_camera.linear() * e.outward;
+      if (d.head<2>().norm() < 0.5) continue;
+      seen.push_back({q.head<2>(), d.head<2>().normalized()});
+    }
+    Eigen::Matrix3d T2 = Eigen::Matrix3d::Identity();
+    const double yaw = std::atan2(T_plane_member.linear()(1, 0), T_plane_member.linear()(0, 0));
+    T2.topLeftCorner<2, 2>() = Eigen::Rotation2Dd(yaw).toRotationMatrix();
+    T2.topRightCorner<2, 1>() = T_plane_member.translation().head<2>();
+    const control::Pose2 q = odometry.pose();
+    const localization::EdgeMatch m =
+        localization::match_edges(seen, {q.x, q.y, q.phi}, localization::drawn_edges(dm.face, T2), p.edge_match);
+    report().localization_ms += ms_since(t0);
+    if (m.status != localization::EdgeMatchStatus::ok) return;
+    odometry.correct_along({m.pose[0], m.pose[1], m.pose[2]}, m.rows, m.sigmas);
+    const control::Pose2 after = odometry.pose();
+    if (report().edge_fixes++ == 0 || std::hypot(after.x - q.x, after.y - q.y) > 0.01)
+      event(fmt::format("edge fix: {} of {} edge points paired with '{}' (rms {:.1f} mm), {} directions fixed; moved {:.1f} mm, {:.2f} deg",
+                        m.paired, m.points, dm.name, 1e3 * m.rms_m, m.rows.size(), 1e3 * std::hypot(after.x - q.x, after.y - q.y),
+                        (after.phi - q.phi) * 180 / std::numbers::pi));
+  }
+
   // ---- one camera frame: localise, perceive, inspect ----
   const perception::Decision& look() {
     auto t0 = Clock::now();
@@ -334,6 +388,7 @@ struct Executive::Impl {
     f.T_base_camera = report().camera_mount_correction * f.T_base_camera;
     T_base_camera = f.T_base_camera;
     marker_fix(f.rgb, f.T_base_camera);
+    edge_fix(f);
     t0 = Clock::now();
     last = perception.perceive(f.cloud, f.T_base_camera);
     have_decision = true;
@@ -963,7 +1018,14 @@ struct Executive::Impl {
   // ---- mobile: turning in place ----
   // The pair of feet skid-steers about the midpoint between them (foot B is |mobile.x| behind foot A):
   // foot A's pose after turning that midpoint by `a` from the odometry pose q.
-  control::Pose2 turned(const control::Pose2& q, double a) const { return foot_a_at(midpoint(q), q.phi + a); }
+  // Foot A after a turn in place by `a` (rad) from q. The skid turns about a point turn_pivot_offset_m
+  // from the feet's midpoint, on the inside of the turn (sense: +1 left, -1 right; 0: a's sign).
+  control::Pose2 turned(const control::Pose2& q, double a, double sense = 0.0) const {
+    const double side = sense != 0.0 ? sense : (a >= 0.0 ? 1.0 : -1.0);
+    const Eigen::Vector2d c = midpoint(q) + side * p.turn_pivot_offset_m * Eigen::Vector2d(-std::sin(q.phi), std::cos(q.phi));
+    const Eigen::Vector2d at = c + Eigen::Rotation2Dd(a) * (Eigen::Vector2d(q.x, q.y) - c);
+    return {at.x(), at.y(), q.phi + a};
+  }
   // The midpoint between the feet, about which a turn in place pivots, for foot A at q; and foot A's
   // pose for a midpoint and heading (foot A is half of |mobile.x| ahead of it).
   Eigen::Vector2d midpoint(const control::Pose2& q) const {
@@ -992,12 +1054,15 @@ struct Executive::Impl {
     }
     return true;
   }
-  // The position the turn's geometry gives for `done` rad turned since q0 (the encoders see none of
-  // it); its uncertainty grows by turn_position_sigma_m over each radius-long arc.
-  void follow_turn(const control::Pose2& q0, double done) {
-    const control::Pose2 q = odometry.pose(), geometric = turned(q0, done);
-    const double arc = std::hypot(geometric.x - q.x, geometric.y - q.y) / std::max(1e-3, -0.5 * p.jump.mobile.translation().x());
-    odometry.move_by(geometric.x - q.x, geometric.y - q.y, p.turn_position_sigma_m * std::sqrt(arc));
+  // The displacement the turn's geometry gives from `before` to `done` rad turned since q0 (the
+  // encoders see none of it); its uncertainty grows by turn_position_sigma_m over each radius-long
+  // arc. Only the step is added, so that a fix during the turn (a marker, the edges) stays: until
+  // 2026-12-18 the position was set to the geometry's from q0 at every step, and undid them.
+  void follow_turn(const control::Pose2& q0, double done, double& before, double sense) {
+    const control::Pose2 from = turned(q0, before, sense), to = turned(q0, done, sense);
+    before = done;
+    const double arc = std::hypot(to.x - from.x, to.y - from.y) / std::max(1e-3, -0.5 * p.jump.mobile.translation().x());
+    odometry.move_by(to.x - from.x, to.y - from.y, p.turn_position_sigma_m * std::sqrt(arc));
   }
   // Turns in place by dphi (rad) on the gyro-fused heading, a frame every turn_frame_rad. The wheels'
   // encoders cannot see the skid, so the position is set from the turn's geometry (about the
@@ -1012,16 +1077,17 @@ struct Executive::Impl {
     const double dt = 1.0 / p.control_rate_hz, t0 = now();
     const double per_wheel = 1.0 / p.drive.wheel_radius;
     double done = 0.0, last_frame = 0.0, phi = q0.phi;  // turned so far (unwrapped), rad
+    double moved_for = 0.0;                              // the turn for which the geometry's displacement is in
     double omega = 0.0;                                  // commanded turn rate, ramped
     bool reached = false;
     const double timeout = p.turn_timeout_s * std::max(1.0, std::abs(dphi) / std::numbers::pi);
     while (alive && !faulted && now() - t0 < timeout) {
       if (!wait(dt)) break;
-      odometry_step(dt);
+      turn_step(dt);
       if (!magnets_healthy()) break;
       done += control::wrap_angle(odometry.pose().phi - phi);
       phi = odometry.pose().phi;
-      follow_turn(q0, done);
+      follow_turn(q0, done, moved_for, dphi >= 0 ? 1.0 : -1.0);
       const double err = dphi - done;
       if (std::abs(err) < p.turn_tolerance_rad) {
         reached = true;
@@ -1044,10 +1110,10 @@ struct Executive::Impl {
     Rest rest;
     for (double t = 0; t < 0.5 && wait(dt); t += dt) {  // settle, integrating the gyro as it does
       if (p.still_updates) rest_step(dt, rest);
-      else odometry_step(dt);
+      else turn_step(dt);
       done += control::wrap_angle(odometry.pose().phi - phi);
       phi = odometry.pose().phi;
-      follow_turn(q0, done);
+      follow_turn(q0, done, moved_for, dphi >= 0 ? 1.0 : -1.0);
     }
     event(fmt::format("{}: turned {:.1f} deg{}", why, done * 180 / std::numbers::pi, reached ? "" : " (timed out)"));
     look();
@@ -1249,6 +1315,7 @@ struct Executive::Impl {
     enter(Mode::localise, "first frame: markers, switching decision, inspection");
     look();
     int current = member_at(ex.drawing_, estimate().translation(), p.member_tolerance_m);
+    standing = current;
     if (current < 0) {
       report().reason = "the start is not on any drawn member";
       return end(MissionStatus::aborted);
@@ -1328,7 +1395,7 @@ struct Executive::Impl {
         report().reason = report().jumps.back().reason;
         return end(MissionStatus::stuck);
       }
-      current = target;
+      current = standing = target;
       enter(Mode::localise, fmt::format("on '{}': first frame", ex.drawing_.members[current].name));
       look();
     }

@@ -1,5 +1,5 @@
 ara_module(perception
-  SOURCES preprocess.cpp planes.cpp paper_area.cpp footing.cpp switching.cpp
+  SOURCES preprocess.cpp planes.cpp paper_area.cpp footing.cpp switching.cpp plane_edges.cpp
   PUBLIC_DEPS ara::core
   PRIVATE_DEPS fmt::fmt opencv_core opencv_imgproc)
 target_include_directories(ara_perception SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

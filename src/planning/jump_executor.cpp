@@ -18,6 +18,10 @@ using kinematics::JointVector;
 void JumpExecutionParams::validate() const {
   landing.validate();
   core::require_in_range("jump_execution.max_retries", max_retries, 0, 100);
+  core::require_non_negative("jump_execution.follower_clearance_m", follower_clearance_m);
+  if (follower_clearance_m >= landing.plan.standoff)
+    throw core::ParameterError(fmt::format("jump_execution.follower_clearance_m ({}) must be less than landing.plan.standoff ({}): the lifted foot starts there",
+                                           follower_clearance_m, landing.plan.standoff));
   if (!convenient.allFinite()) throw core::ParameterError("jump_execution.convenient is not finite");
   if (!mobile.matrix().allFinite()) throw core::ParameterError("jump_execution.mobile is not finite");
   core::require_positive("jump_execution.footprint_length", footprint_length);
@@ -134,7 +138,15 @@ FollowerPlan plan_follower(const kinematics::RobotModel& robot, const std::vecto
                              out.place.translation().y(), landing_surface);
     return out;
   }
-  const JumpPlan fp = plan_jump(robot, checker_b, lift.back(), out.place, {landing_surface, landing_surface}, pp, seed);
+  // Planned with the surface it left moved follower_clearance_m towards the lifted foot (unless
+  // it lands on that surface again).
+  std::vector<Mesh> env_clear = env_b;
+  const Eigen::Vector3d lift_axis = T_footA_footB.inverse().linear().col(2);
+  for (auto& m : env_clear)
+    if (m.name == standing_surface && standing_surface != landing_surface)
+      for (auto& v : m.vertices) v += p.follower_clearance_m * lift_axis;
+  const CollisionChecker checker_clear(robot, env_clear, BaseFoot::b);
+  const JumpPlan fp = plan_jump(robot, checker_clear, lift.back(), out.place, {landing_surface, landing_surface}, pp, seed);
   if (!fp) {
     out.reason = "the follower cannot follow: " + fp.reason;
     return out;

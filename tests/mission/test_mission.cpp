@@ -366,6 +366,35 @@ TEST(Mission, TheSurveyTurnsAllTheWayRound) {
   EXPECT_EQ(timed_out, 0);
 }
 
+// Generated seed 5, the survey's full turn in place: the position came from the turn's geometry about
+// the feet's midpoint, plus the distance the skidding wheels counted, and was set from q0 at every
+// step. The estimate drew a circle 56 mm off the truth at most. The skid turns about a point 1 cm
+// inside the midpoint, the wheels' count is no distance, and a fix during the turn stays: under
+// 15 mm all the way round, with and without the drawing's edges. The edges are matched in frames
+// all along (edge fixes), and move the estimate by what they fix.
+TEST(Mission, TheSurveyTurnKeepsTheEstimate) {
+  for (bool edges : {true, false}) {
+    bench::MissionRunOptions o;
+    o.seed = 5;
+    o.mission.edge_fixes = edges;
+    const bench::MissionRun r = bench::run_mission(bench::generated_world(5), robot(), facts(), nullptr, o);
+    ASSERT_EQ(r.report["status"], "completed") << r.report["reason"];
+    double t0 = -1, t1 = -1;
+    for (const auto& e : r.report["events"]) {
+      const std::string what = e["what"].get<std::string>();
+      if (what.rfind("survey: turning", 0) == 0) t0 = e["t"].get<double>();
+      if (what.rfind("survey: turned", 0) == 0) t1 = e["t"].get<double>();
+    }
+    ASSERT_GT(t1, t0 + 20) << "no survey turn";
+    double worst = 0;
+    for (const auto& s : r.samples)
+      if (s.t >= t0 && s.t <= t1) worst = std::max(worst, s.localization_error_mm);
+    EXPECT_LT(worst, 15.0) << "edge fixes " << edges;
+    if (edges) EXPECT_GT(r.report["edge_fixes"].get<int>(), 10);
+    else EXPECT_EQ(r.report["edge_fixes"].get<int>(), 0);
+  }
+}
+
 // Generated seed 2: the guarded touch-down and the compliant seat leave the arm 0.9 deg (j3) from
 // the landing as planned. The follower, started at its plan's first sample, jerked foot A along the
 // floor and pulled foot B's lower side 0.3 mm off the wall: a sensor_disagree hold (16 of seeds

@@ -4,6 +4,7 @@
 // simulated drive and the tracking runner are in ara/sim/drive_plant.hpp.
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -62,6 +63,12 @@ class Odometry {
   /// The encoders' counts now, so that the next update() counts from them (after a reset or when
   /// the counters did not start at zero); no motion is integrated.
   void set_ticks(long ticks_left, long ticks_right) { last_l_ = ticks_left, last_r_ = ticks_right; }
+  /// One step of a turn in place whose translation comes from elsewhere (move_by: the turn's
+  /// geometry): the heading from the gyro as update() has it; the encoders' counts are taken in but
+  /// neither their distance nor their turn rate is used (the wheels skid, turning about three times
+  /// the body, and left and right differ by what the skid takes: counted as distance, they drew a
+  /// circle of 35 mm radius in a simulated survey turn). No allocation.
+  void turn_in_place(long ticks_left, long ticks_right, double gyro, double dt);
   /// One step at rest (wheels stopped, the feet held by their magnets): nothing moves, and the
   /// gyro's reading is its bias plus noise, a zero-velocity update of the bias with the gyro's own
   /// noise. The encoders cannot do that as well: one tick per step is far more than the bias.
@@ -69,6 +76,12 @@ class Odometry {
   /// A Kalman update with an absolute pose (a marker fix) of standard deviations sigma_xy (m) and
   /// sigma_phi (rad); ignored when not finite. No allocation.
   void correct(const Pose2& measured, double sigma_xy, double sigma_phi);
+  /// A Kalman update with a pose known only along some combinations of (x, y, phi): for each row h,
+  /// h . (pose - measured) ~ N(0, sigma^2) (an edge match: two parallel edges fix the heading and
+  /// the offset across them, not the position along them). Rows are applied one after another, so
+  /// they should be independent (edge_matcher's are); a row or sigma that is not finite and positive
+  /// is skipped. No allocation.
+  void correct_along(const Pose2& measured, const std::vector<Eigen::Vector3d>& rows, const std::vector<double>& sigmas);
   /// A displacement the encoders did not see (a skid-steered turn about a point other than foot A's
   /// axle), known to sigma_m (m, each axis): added to the position and its covariance. Ignored when not finite.
   void move_by(double dx, double dy, double sigma_m);

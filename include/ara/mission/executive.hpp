@@ -18,8 +18,10 @@
 #include "ara/core/camera.hpp"
 #include "ara/hal/hal.hpp"
 #include "ara/kinematics/robot_model.hpp"
+#include "ara/localization/edge_matcher.hpp"
 #include "ara/mission/drawing.hpp"
 #include "ara/mission/views.hpp"
+#include "ara/perception/plane_edges.hpp"
 #include "ara/perception/switching.hpp"
 #include "ara/planning/jump_executor.hpp"
 #include "ara/core/params.hpp"
@@ -54,6 +56,9 @@ struct MissionParams {
   double magnet_timeout_s = 3.0;
   double marker_sigma_xy = 0.004;
   double marker_sigma_phi = 0.01;
+  bool edge_fixes = true;
+  perception::PlaneEdgeParams edges;
+  localization::EdgeMatchParams edge_match;
   double member_tolerance_m = 0.03;
   double map_cell_m = 0.01;
   double plane_tolerance_m = 0.012;
@@ -85,6 +90,7 @@ struct MissionParams {
   double turn_frame_rad = 0.35;
   double turn_timeout_s = 60;
   double turn_position_sigma_m = 0.01;
+  double turn_pivot_offset_m = 0.01;
   int max_candidates = 40;
   int reach_ik_attempts = 20;
   double stance_step_m = 0.02;
@@ -104,6 +110,9 @@ struct MissionParams {
     ARA_PARAM(v, magnet_timeout_s, "s", "for an array to report the commanded mode");
     ARA_PARAM(v, marker_sigma_xy, "m", "a marker fix's standard deviation");
     ARA_PARAM(v, marker_sigma_phi, "rad", "");
+    ARA_PARAM(v, edge_fixes, "", "every frame, the edges of the face the robot stands on, as the camera sees them, matched to the drawing's (localization/edge_matcher.hpp) and fused into the odometry along what they fix");
+    ARA_PARAM(v, edges, "", "the standing plane's edges in the depth frame (perception/plane_edges.hpp)");
+    ARA_PARAM(v, edge_match, "", "their match to the drawn face's edges");
     ARA_PARAM(v, member_tolerance_m, "m", "how far off a drawn face a perceived point may be and still be on it");
     ARA_PARAM(v, map_cell_m, "m", "defect-map cell");
     ARA_PARAM(v, plane_tolerance_m, "m", "a depth point this close to a perceived plane is on it (for the map)");
@@ -131,6 +140,7 @@ struct MissionParams {
     ARA_PARAM(v, turn_frame_rad, "", "a frame every this much turn");
     ARA_PARAM(v, turn_timeout_s, "s", "per half turn, and no less for a smaller one (the skid turns 360 deg in 53-60 s on the generated floors: a full turn gets twice this)");
     ARA_PARAM(v, turn_position_sigma_m, "m", "of foot A's position set from a turn's geometry");
+    ARA_PARAM(v, turn_pivot_offset_m, "m", "the skid turns about a point this far from the feet's midpoint, on the inside of the turn (measured on the simulated robot: 8-11 mm, both ways round, docs/mission.md); a real robot's is measured the same way");
     ARA_PARAM(v, max_candidates, "", "landings handed to the landing choice: those within the arm's reach first, each group best first");
     ARA_PARAM(v, reach_ik_attempts, "", "IK restarts of the reach check (landing and stand-off within the joint limits) that orders the landings and chooses the stance");
     ARA_PARAM(v, stance_step_m, "m", "where foot A stops before a jump: searched in these steps along the lane that is left");
@@ -176,7 +186,7 @@ struct MissionReport {
   std::vector<MemberInspection> members;   // one per drawing member
   std::vector<JumpRecord> jumps;
   std::vector<MissionEvent> events;
-  int frames = 0, marker_fixes = 0;
+  int frames = 0, marker_fixes = 0, edge_fixes = 0;
   double cnn_ms = 0, perception_ms = 0, localization_ms = 0, planning_ms = 0, capture_ms = 0;  // wall time by part
   bool fault = false;                      // a magnet fault or a lost grip held the robot
   // The correction the executive applies to the camera's calibrated mount (base frame, pre-multiplied:

@@ -23,11 +23,13 @@ namespace ara::planning {
 struct JumpExecutionParams {
   LandingParams landing;
   int max_retries = 2;
+  double follower_clearance_m = 0.01;
 
   template <class V>
   void visit(V& v) {
     ARA_PARAM(v, landing, "", "");
     ARA_PARAM(v, max_retries, "", "re-plans after failures (JumpSequence)");
+    ARA_PARAM(v, follower_clearance_m, "m", "once lifted off, the follower's foot keeps this far from the surface it left (its plane moved this much towards it for the plan; the collision check itself has no margin): the arm, hanging from the landing foot, sags and lags its path, and foot A's body struck the floor in two of generated seeds 1-200 (docs/mission.md); less than landing.plan.standoff");
     ARA_PARAM(v, convenient, "rad", "P_conv: foot B lifted behind the robot (the paper's convenient pose), joints 1-6");
     ARA_PARAM(v, mobile, "", "T_footA_footB of the mobile configuration (m, rad)");
   }
