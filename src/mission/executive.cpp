@@ -1016,17 +1016,16 @@ struct Executive::Impl {
   }
 
   // ---- mobile: turning in place ----
-  // The pair of feet skid-steers about the midpoint between them (foot B is |mobile.x| behind foot A):
-  // foot A's pose after turning that midpoint by `a` from the odometry pose q.
-  // Foot A after a turn in place by `a` (rad) from q. The skid turns about a point turn_pivot_offset_m
-  // from the feet's midpoint, on the inside of the turn (sense: +1 left, -1 right; 0: a's sign).
+  // Foot A after a turn in place by `a` (rad) from the odometry pose q. The pair of feet (foot B is
+  // |mobile.x| behind foot A) skid-steers about a point turn_pivot_offset_m from their midpoint, on
+  // the inside of the turn (sense: +1 left, -1 right; 0: a's sign).
   control::Pose2 turned(const control::Pose2& q, double a, double sense = 0.0) const {
     const double side = sense != 0.0 ? sense : (a >= 0.0 ? 1.0 : -1.0);
     const Eigen::Vector2d c = midpoint(q) + side * p.turn_pivot_offset_m * Eigen::Vector2d(-std::sin(q.phi), std::cos(q.phi));
     const Eigen::Vector2d at = c + Eigen::Rotation2Dd(a) * (Eigen::Vector2d(q.x, q.y) - c);
     return {at.x(), at.y(), q.phi + a};
   }
-  // The midpoint between the feet, about which a turn in place pivots, for foot A at q; and foot A's
+  // The midpoint between the feet, near which a turn in place pivots, for foot A at q; and foot A's
   // pose for a midpoint and heading (foot A is half of |mobile.x| ahead of it).
   Eigen::Vector2d midpoint(const control::Pose2& q) const {
     const double half = -0.5 * p.jump.mobile.translation().x();
@@ -1065,8 +1064,8 @@ struct Executive::Impl {
     odometry.move_by(to.x - from.x, to.y - from.y, p.turn_position_sigma_m * std::sqrt(arc));
   }
   // Turns in place by dphi (rad) on the gyro-fused heading, a frame every turn_frame_rad. The wheels'
-  // encoders cannot see the skid, so the position is set from the turn's geometry (about the
-  // midpoint) once it ends; the markers correct what that misses.
+  // encoders cannot see the skid, so the position follows the turn's geometry (turned) step by step;
+  // the frames' marker and edge fixes correct what that misses.
   bool turn(int member, double dphi, const std::string& why) {
     if (!turn_fits(member, dphi)) {
       event(fmt::format("{}: no room to turn on '{}' (a foot would leave the face)", why, ex.drawing_.members[member].name));
