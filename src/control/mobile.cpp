@@ -69,18 +69,32 @@ void Odometry::correct(const Pose2& z, double sigma_xy, double sigma_phi) {
   P_ = (Eigen::Matrix4d::Identity() - K * H) * P_;
 }
 
-void Odometry::turn_in_place(long ticks_left, long ticks_right, double gyro, double dt) {
-  if (!(dt > 0) || !std::isfinite(gyro)) return;
-  last_l_ = ticks_left, last_r_ = ticks_right;
+// Predict: distance d along the mean heading (its standard deviation sd), the turn from the gyro
+// less its estimated bias.
+void Odometry::predict(double d, double sd, double gyro, double dt) {
   const double dphi = (gyro - x_[3]) * dt;
-  x_[2] = wrap_angle(x_[2] + dphi);
+  const double phi_m = x_[2] + 0.5 * dphi;
   Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+  F(0, 2) = -d * std::sin(phi_m);
+  F(1, 2) = d * std::cos(phi_m);
+  F(0, 3) = 0.5 * dt * d * std::sin(phi_m);
+  F(1, 3) = -0.5 * dt * d * std::cos(phi_m);
   F(2, 3) = -dt;
+  x_[0] += d * std::cos(phi_m);
+  x_[1] += d * std::sin(phi_m);
+  x_[2] = wrap_angle(x_[2] + dphi);
   const double sg = p_.gyro_noise * dt;
   Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+  Q(0, 0) = Q(1, 1) = sd * sd;
   Q(2, 2) = sg * sg;
   Q(3, 3) = kBiasDrift * dt;
   P_ = F * P_ * F.transpose() + Q;
+}
+
+void Odometry::turn_in_place(long ticks_left, long ticks_right, double gyro, double dt) {
+  if (!(dt > 0) || !std::isfinite(gyro)) return;
+  last_l_ = ticks_left, last_r_ = ticks_right;
+  predict(0.0, 0.0, gyro, dt);
 }
 
 void Odometry::correct_along(const Pose2& z, const std::vector<Eigen::Vector3d>& rows, const std::vector<double>& sigmas) {
@@ -111,25 +125,7 @@ void Odometry::update(long ticks_left, long ticks_right, double gyro, double dt)
   const double d_l = (ticks_left - last_l_) * per_tick, d_r = (ticks_right - last_r_) * per_tick;
   last_l_ = ticks_left, last_r_ = ticks_right;
   const double d = 0.5 * (d_l + d_r);
-  // Predict: distance from the encoders, turn from the gyro less its estimated bias.
-  const double dphi = (gyro - x_[3]) * dt;
-  const double phi_m = x_[2] + 0.5 * dphi;
-  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
-  F(0, 2) = -d * std::sin(phi_m);
-  F(1, 2) = d * std::cos(phi_m);
-  F(0, 3) = 0.5 * dt * d * std::sin(phi_m);
-  F(1, 3) = -0.5 * dt * d * std::cos(phi_m);
-  F(2, 3) = -dt;
-  x_[0] += d * std::cos(phi_m);
-  x_[1] += d * std::sin(phi_m);
-  x_[2] = wrap_angle(x_[2] + dphi);
-  const double sd = p_.slip_sigma * std::abs(d) + 0.5 * per_tick;  // distance noise: slip and quantisation
-  const double sg = p_.gyro_noise * dt;
-  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
-  Q(0, 0) = Q(1, 1) = sd * sd;
-  Q(2, 2) = sg * sg;
-  Q(3, 3) = kBiasDrift * dt;
-  P_ = F * P_ * F.transpose() + Q;
+  predict(d, p_.slip_sigma * std::abs(d) + 0.5 * per_tick, gyro, dt);  // distance noise: slip and quantisation
   // Correct the bias: the encoders' turn rate measures gyro - bias, unbiased but noisy.
   const double omega_enc = (d_r - d_l) / (p_.track * dt);
   const double innovation = omega_enc - (gyro - x_[3]);

@@ -100,19 +100,24 @@ Normal accumulate(const std::vector<SeenEdge>& seen, const Eigen::Vector3d& x, c
   return n;
 }
 
-// The information of the pairs (per m^2 in x, y and the heading's arc at heading_length_m), split
-// into its eigen-directions; those known to max_sigma_m or better.
+// Scaled coordinates s = (x, y, L phi), the heading counted as its arc at heading_length_m: x = S s.
+Eigen::Matrix3d scaling(const EdgeMatchParams& p) { return Eigen::Vector3d(1.0, 1.0, 1.0 / p.heading_length_m).asDiagonal(); }
+
+// The information of the pairs (per m^2 in the scaled coordinates), split into its
+// eigen-directions; those known to max_sigma_m or better. `per_unit` turns the normal equations'
+// sums into information: the paired points count as at most independent_points of point_sigma_m.
 struct Fixed {
-  std::vector<Eigen::Vector3d> directions;  // unit, scaled coordinates (x, y, L phi)
+  std::vector<Eigen::Vector3d> directions;  // unit, scaled coordinates
   std::vector<double> information;          // 1 / sigma^2
+  double per_unit = 0.0;
 };
 Fixed fixed_directions(const Normal& n, const EdgeMatchParams& p) {
-  const double L = p.heading_length_m;
-  const Eigen::Matrix3d S = Eigen::Vector3d(1.0, 1.0, 1.0 / L).asDiagonal();  // x = S s
-  const double count = std::min(1.0, static_cast<double>(p.independent_points) / std::max(1, n.paired));
-  const Eigen::Matrix3d info = count / (p.point_sigma_m * p.point_sigma_m) * (S * n.H * S);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(info);
+  const Eigen::Matrix3d S = scaling(p);
   Fixed f;
+  const double count = std::min(1.0, static_cast<double>(p.independent_points) / std::max(1, n.paired));
+  f.per_unit = count / (p.point_sigma_m * p.point_sigma_m);
+  const Eigen::Matrix3d info = f.per_unit * (S * n.H * S);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(info);
   for (int k = 0; k < 3; ++k) {
     const double lambda = es.eigenvalues()[k];
     if (!(lambda * p.max_sigma_m * p.max_sigma_m >= 1.0)) continue;
@@ -139,13 +144,11 @@ EdgeMatch match_edges(const std::vector<SeenEdge>& seen, const Eigen::Vector3d& 
     // (along a pair of parallel edges) stay as the estimate has them.
     const Fixed f = fixed_directions(n, p);
     if (f.directions.empty()) break;
-    const Eigen::Matrix3d S = Eigen::Vector3d(1.0, 1.0, 1.0 / L).asDiagonal();
+    const Eigen::Matrix3d S = scaling(p);
     const Eigen::Vector3d gs = S * n.g;  // gradient in scaled coordinates, unnormalised
-    const double count = std::min(1.0, static_cast<double>(p.independent_points) / std::max(1, n.paired));
-    const double to_info = count / (p.point_sigma_m * p.point_sigma_m);
     Eigen::Vector3d step_s = Eigen::Vector3d::Zero();
     for (std::size_t k = 0; k < f.directions.size(); ++k)
-      step_s -= f.directions[k] * (f.directions[k].dot(to_info * gs) / f.information[k]);
+      step_s -= f.directions[k] * (f.directions[k].dot(f.per_unit * gs) / f.information[k]);
     const Eigen::Vector3d step = S * step_s;
     x += step;
     if (step.head<2>().norm() < 1e-6 && std::abs(step[2]) < 1e-7) break;

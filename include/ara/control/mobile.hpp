@@ -90,6 +90,7 @@ class Odometry {
   const Eigen::Matrix4d& covariance() const { return P_; }
 
  private:
+  void predict(double d, double sd, double gyro, double dt);
   DriveParams p_;
   Eigen::Vector4d x_;
   Eigen::Matrix4d P_;
