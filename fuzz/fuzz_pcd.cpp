@@ -1,8 +1,5 @@
 // PCD files (ara perceive CLOUD.pcd). PCL's reader takes only a path, so each input goes through a
-// file of this process's own.
-#include <unistd.h>
-
-#include <filesystem>
+// file (scripts/fuzz.sh runs each target in a directory of its own).
 #include <fstream>
 
 #include <pcl/console/print.h>
@@ -11,11 +8,10 @@
 #include "fuzz_input.hpp"
 
 namespace {
-const std::string& input_path() {
-  static const std::string path =
-      (std::filesystem::temp_directory_path() / ("ara_fuzz_pcd_" + std::to_string(getpid()) + ".pcd")).string();
-  return path;
-}
+// In the working directory, by a fixed name: the path is part of every error message, and libFuzzer
+// learns from the bytes the parser compares, so a path of its own per process (a pid, a temporary
+// directory) made two runs of the same seed differ.
+const std::string input_path = "ara_fuzz_pcd.pcd";
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
@@ -24,9 +20,9 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::ofstream(input_path(), std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), size);
+  std::ofstream(input_path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), size);
   ara::fuzz::parse_or_reject([] {
-    const ara::core::Cloud cloud = ara::core::read_pcd(input_path());
+    const ara::core::Cloud cloud = ara::core::read_pcd(input_path);
     ara::fuzz::require(static_cast<std::size_t>(cloud.width) * cloud.height == cloud.size(), "width x height = points");
   });
   return 0;

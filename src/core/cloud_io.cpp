@@ -1,8 +1,10 @@
 #include "ara/core/cloud_io.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -11,7 +13,6 @@
 
 #include <fmt/format.h>
 #include <pcl/PCLPointCloud2.h>
-#include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
@@ -125,6 +126,13 @@ void check_body(const std::string& path, const pcl::PCLPointCloud2& blob, int da
                                  path, sizes[1], points, blob.point_step));
 }
 
+// The first float field of that name, as PCL's conversion picks it.
+std::vector<pcl::PCLPointField>::const_iterator field_of(const pcl::PCLPointCloud2& blob, char name) {
+  return std::find_if(blob.fields.begin(), blob.fields.end(), [&](const pcl::PCLPointField& f) {
+    return f.name == std::string(1, name) && f.datatype == pcl::PCLPointField::FLOAT32;
+  });
+}
+
 }  // namespace
 
 Cloud read_pcd(const std::string& path) {
@@ -147,10 +155,8 @@ Cloud read_pcd(const std::string& path) {
   }
   if (header < 0 || blob.fields.empty())
     throw InputError(fmt::format("{}: not a PCD file (no valid header with FIELDS)", path));
-  for (const char* name : {"x", "y", "z"}) {
-    const auto f = std::find_if(blob.fields.begin(), blob.fields.end(), [&](const pcl::PCLPointField& f) {
-      return f.name == name && f.datatype == pcl::PCLPointField::FLOAT32;
-    });
+  for (const char name : {'x', 'y', 'z'}) {
+    const auto f = field_of(blob, name);
     if (f == blob.fields.end()) throw InputError(fmt::format("{}: PCD file has no float field '{}'", path, name));
     // Without a valid SIZE line a field can lie beyond the point's bytes: PCL's conversion reads past them.
     if (f->offset + sizeof(float) > blob.point_step)
@@ -158,6 +164,13 @@ Cloud read_pcd(const std::string& path) {
                                    f->offset, blob.point_step));
   }
   const std::size_t expected = static_cast<std::size_t>(blob.width) * blob.height;
+  // readHeader sizes the points' buffer at the POINTS line, with the fields declared so far, and the
+  // body readers fill it with the layout of the whole header: a FIELDS, SIZE or COUNT line after
+  // POINTS (PCL reads on past DATA too) made them write past the buffer.
+  if (blob.data.size() != expected * blob.point_step)
+    throw InputError(fmt::format("{}: malformed PCD header: POINTS comes before the fields' final layout ({} bytes "
+                                 "allocated for {} points of {} bytes)",
+                                 path, blob.data.size(), expected, blob.point_step));
   if (expected == 0) return Cloud{};
   check_body(path, blob, data_type, data_index);
   int rc = -1;
@@ -170,13 +183,20 @@ Cloud read_pcd(const std::string& path) {
   if (blob.data.size() < expected * blob.point_step)
     throw InputError(fmt::format("{}: truncated PCD file: {} bytes of data for {} points of {} bytes", path,
                                  blob.data.size(), expected, blob.point_step));
-  pcl::PointCloud<pcl::PointXYZ> pc;
-  pcl::fromPCLPointCloud2(blob, pc);
+  // The points are read here, not with pcl::fromPCLPointCloud2: that steps rows by the header's
+  // row_step, which PCL's readHeader computes at the WIDTH line from the fields declared so far. A
+  // FIELDS, SIZE or COUNT line after WIDTH leaves it stale, and the conversion read past the data.
+  // A PCD body is its points back to back, point_step bytes each (PCL's own body readers lay it so).
+  std::array<std::uint32_t, 3> offsets{};
+  for (std::size_t k = 0; k < 3; ++k) offsets[k] = field_of(blob, "xyz"[k])->offset;
   Cloud cloud;
-  cloud.width = static_cast<int>(pc.width);
-  cloud.height = static_cast<int>(pc.height);
-  cloud.points.resize(pc.size());
-  for (std::size_t i = 0; i < pc.size(); ++i) cloud.points[i] = {pc.points[i].x, pc.points[i].y, pc.points[i].z};
+  cloud.width = static_cast<int>(blob.width);
+  cloud.height = static_cast<int>(blob.height);
+  cloud.points.resize(expected);
+  for (std::size_t i = 0; i < expected; ++i) {
+    const std::uint8_t* point = blob.data.data() + i * blob.point_step;
+    for (std::size_t k = 0; k < 3; ++k) std::memcpy(&cloud.points[i][static_cast<Eigen::Index>(k)], point + offsets[k], sizeof(float));
+  }
   return cloud;
 }
 

@@ -136,6 +136,22 @@ TEST(CloudIo, HeadersThatDisagreeWithTheDataAreErrors) {
             std::string::npos);
   EXPECT_NE(message(header + "SIZE 4 4 4\nWIDTH 2\nPOINTS 2\nDATA binary\nPOINTS 100000000\n").find("promises 1200000000 bytes"),
             std::string::npos);  // PCL reads on after DATA
+  // A FIELDS line after WIDTH: PCL's row_step stays at the 6 fields' 48 bytes per row of 2 points, and
+  // pcl::fromPCLPointCloud2 read row 1 past the 48 bytes of data. The file itself is sound: 4 points of x y z.
+  std::ofstream(path, std::ios::binary) << "FIELDS x y z a b c\nWIDTH 2\nFIELDS x y z\nHEIGHT 2\nPOINTS 4\nDATA ascii\n"
+                                           "1 2 3\n4 5 6\n7 8 9\n10 11 12\n";
+  const Cloud stale = read_pcd(path);
+  ASSERT_EQ(stale.width, 2);
+  ASSERT_EQ(stale.height, 2);
+  ASSERT_EQ(stale.size(), 4u);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_EQ(stale.points[static_cast<std::size_t>(i)], Eigen::Vector3f(3 * i + 1, 3 * i + 2, 3 * i + 3)) << i;
+  // COUNT after POINTS: PCL allocated 4 points of 12 bytes and its ascii reader wrote 4 points of 16.
+  const std::string late_count = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 4\nHEIGHT 1\nPOINTS 4\nCOUNT 2 1 1\nDATA ascii\n"
+                                 "1 2 3 4\n1 2 3 4\n1 2 3 4\n1 2 3 4\n";
+  EXPECT_NE(message(late_count).find("POINTS comes before the fields' final layout (48 bytes allocated for 4 points of 16 bytes)"),
+            std::string::npos)
+      << message(late_count);
   // A DATA line without its type: PCL's header parser threw std::out_of_range.
   EXPECT_NE(message("VERSION 0.7\nFIELDS x y z\nDATAascii\n").find("malformed PCD header"), std::string::npos)
       << message("VERSION 0.7\nFIELDS x y z\nDATAascii\n");
