@@ -31,6 +31,7 @@ mission:  # the autonomous mission (Fig. 1)
       max_correction_rad: 0.05            # [rad]
       max_rms_m: 0.004                    # [m] a match whose paired points lie farther from their edges (rms) is refused: some of them are not the drawn edges (a stain without returns, another member's edge)
     member_tolerance_m: 0.03              # [m] how far off a drawn face a perceived point may be and still be on it
+    fresh_plane_sigmas: 3                 # the fresh frame before a jump: the target's plane may lie off its drawn one by member_tolerance_m and this many sigmas of the estimate along its normal (a survey turn's drift), its normal within 10 deg of the drawn one
     map_cell_m: 0.01                      # [m] defect-map cell
     plane_tolerance_m: 0.012              # [m] a depth point this close to a perceived plane is on it (for the map)
     candidate_step_m: 0.05                # [m] grid of landings over a perceived plane's drawn face

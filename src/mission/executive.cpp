@@ -110,6 +110,7 @@ void MissionParams::validate() const {
   core::require_positive("mission.marker_sigma_xy", marker_sigma_xy);
   core::require_positive("mission.marker_sigma_phi", marker_sigma_phi);
   core::require_positive("mission.member_tolerance_m", member_tolerance_m);
+  core::require_in_range("mission.fresh_plane_sigmas", fresh_plane_sigmas, 0.0, 10.0);
   core::require_positive("mission.map_cell_m", map_cell_m);
   core::require_positive("mission.plane_tolerance_m", plane_tolerance_m);
   core::require_positive("mission.candidate_step_m", candidate_step_m);
@@ -262,6 +263,11 @@ struct Executive::Impl {
 
   // ---- localisation ----
   Eigen::Isometry3d estimate() const { return world_of(odometry.pose()); }
+  // The estimate's standard deviation (m) along a world direction, its part in the odometry's plane.
+  double sigma_along(const Eigen::Vector3d& d_world) const {
+    const Eigen::Vector2d d = (T_world_surface.linear().transpose() * d_world).head<2>();
+    return std::sqrt(std::max(0.0, d.dot(odometry.covariance().topLeftCorner<2, 2>() * d)));
+  }
   // Foot A's pose in the world for a pose in the odometry's plane.
   Eigen::Isometry3d world_of(const control::Pose2& q) const {
     return T_world_surface * Eigen::Translation3d(q.x, q.y, 0.0) * Eigen::AngleAxisd(q.phi, Eigen::Vector3d::UnitZ());
@@ -856,23 +862,38 @@ struct Executive::Impl {
   // Landings kept in the world since they were seen moved onto the target's plane as the last frame
   // measures it: its normal and distance, relative to the robot now, carry no odometry drift since
   // (a heading error of one degree would tilt the landing foot by as much).
+  // A plane seen at its true distance lies off its drawn one by the estimate's error along its normal:
+  // after a survey turn that is 2-3 cm, as much as member_tolerance_m. So the target's plane may lie
+  // off by fresh_plane_sigmas of the estimate along its normal more, its normal near the drawn one.
   bool onto_fresh_plane(int target, std::vector<planning::LandingCandidate>& candidates) {
     const Eigen::Isometry3d T_world_base = estimate();
-    for (const auto& sr : last.surfaces) {
+    const Eigen::Vector3d drawn_n = ex.drawing_.members[target].T_world_member.linear().col(2);
+    const double tol = p.member_tolerance_m + p.fresh_plane_sigmas * sigma_along(drawn_n);
+    auto on_target = [&](const perception::SurfaceReport& sr, bool loose) {
       const Eigen::Vector3d c = T_world_base * sr.centroid, n = T_world_base.linear() * sr.normal;
-      if (member_at(ex.drawing_, c, p.member_tolerance_m) != target) continue;
-      double turned = 0.0, shifted = 0.0;
-      for (auto& l : candidates) {
-        const Eigen::Isometry3d before = l.pose;
-        l.pose = onto_plane(l.pose, c, n.dot(l.pose.linear().col(2)) < 0 ? -n : n) * l.pose;
-        turned = std::max(turned, Eigen::AngleAxisd(before.linear().transpose() * l.pose.linear()).angle());
-        shifted = std::max(shifted, (l.pose.translation() - before.translation()).norm());
-      }
-      event(fmt::format("landings on '{}' moved onto its plane as seen now: up to {:.2f} deg and {:.1f} mm", ex.drawing_.members[target].name,
-                        turned * 180 / std::numbers::pi, 1e3 * shifted));
-      return true;
+      if (!loose) return member_at(ex.drawing_, c, p.member_tolerance_m) == target;
+      return std::abs(n.dot(drawn_n)) >= std::cos(10.0 * std::numbers::pi / 180) && member_at(ex.drawing_, c, tol) == target;
+    };
+    const perception::SurfaceReport* seen = nullptr;  // within member_tolerance_m first, as before
+    for (bool loose : {false, true})
+      for (const auto& sr : last.surfaces)
+        if (!seen && on_target(sr, loose)) seen = &sr;
+    if (!seen) return false;
+    const Eigen::Vector3d c = T_world_base * seen->centroid, n = T_world_base.linear() * seen->normal;
+    const double off = std::abs((ex.drawing_.members[target].T_world_member.inverse() * c).z());
+    if (off > p.member_tolerance_m)
+      event(fmt::format("'{}' seen {:.1f} mm off its drawn plane, within {:.1f} mm ({:.0f} sigmas of the estimate along its normal)",
+                        ex.drawing_.members[target].name, 1e3 * off, 1e3 * tol, p.fresh_plane_sigmas));
+    double turned = 0.0, shifted = 0.0;
+    for (auto& l : candidates) {
+      const Eigen::Isometry3d before = l.pose;
+      l.pose = onto_plane(l.pose, c, n.dot(l.pose.linear().col(2)) < 0 ? -n : n) * l.pose;
+      turned = std::max(turned, Eigen::AngleAxisd(before.linear().transpose() * l.pose.linear()).angle());
+      shifted = std::max(shifted, (l.pose.translation() - before.translation()).norm());
     }
-    return false;
+    event(fmt::format("landings on '{}' moved onto its plane as seen now: up to {:.2f} deg and {:.1f} mm", ex.drawing_.members[target].name,
+                      turned * 180 / std::numbers::pi, 1e3 * shifted));
+    return true;
   }
 
   // ---- reach: which landings foot B can get to from where foot A stands ----

@@ -395,6 +395,31 @@ TEST(Mission, TheSurveyTurnKeepsTheEstimate) {
   }
 }
 
+// Generated seed 39: the survey turn leaves the estimate 25-30 mm behind the truth along the heading
+// (the turn's pivot wanders; edge fixes in the turn pulled it back twice, then it drifted again). The
+// fresh frame before the jump sees the wall at its true distance, so 31 mm off its drawn plane
+// through the estimate: beyond member_tolerance_m (30 mm), and the mission ended stuck, "'wall' is
+// not in view within reach". The target's plane may now lie off by 3 sigmas of the estimate along
+// its normal more; the landings are moved onto it as seen, and the jump lands.
+TEST(Mission, ASurveyTurnsDriftDoesNotHideTheTarget) {
+  bench::MissionRunOptions o;
+  o.seed = 39;
+  const bench::MissionRun r = bench::run_mission(bench::generated_world(39), robot(), facts(), nullptr, o);
+  ASSERT_EQ(r.report["status"], "completed") << r.report["reason"];
+  double off_mm = 0, t_turned = -1;
+  for (const auto& e : r.report["events"]) {
+    const std::string what = e["what"].get<std::string>();
+    if (what.rfind("survey: turned", 0) == 0) t_turned = e["t"].get<double>();
+    if (what.rfind("'wall' seen ", 0) == 0) off_mm = std::stod(what.substr(std::string("'wall' seen ").size()));
+  }
+  ASSERT_GT(t_turned, 0) << "no survey turn";
+  EXPECT_GT(off_mm, o.mission.member_tolerance_m * 1e3) << "the wall was within the tolerance: the case is not tested";
+  double drift = 0;  // the true error as the turn ends: what put the wall off its drawn plane
+  for (const auto& s : r.samples)
+    if (s.t <= t_turned && s.localization_error_mm >= 0) drift = s.localization_error_mm;
+  EXPECT_GT(drift, 20.0);
+}
+
 // Generated seed 2: the guarded touch-down and the compliant seat leave the arm 0.9 deg (j3) from
 // the landing as planned. The follower, started at its plan's first sample, jerked foot A along the
 // floor and pulled foot B's lower side 0.3 mm off the wall: a sensor_disagree hold (16 of seeds

@@ -60,6 +60,7 @@ struct MissionParams {
   perception::PlaneEdgeParams edges;
   localization::EdgeMatchParams edge_match;
   double member_tolerance_m = 0.03;
+  double fresh_plane_sigmas = 3.0;
   double map_cell_m = 0.01;
   double plane_tolerance_m = 0.012;
   double candidate_step_m = 0.05;
@@ -114,6 +115,7 @@ struct MissionParams {
     ARA_PARAM(v, edges, "", "the standing plane's edges in the depth frame (perception/plane_edges.hpp)");
     ARA_PARAM(v, edge_match, "", "their match to the drawn face's edges");
     ARA_PARAM(v, member_tolerance_m, "m", "how far off a drawn face a perceived point may be and still be on it");
+    ARA_PARAM(v, fresh_plane_sigmas, "", "the fresh frame before a jump: the target's plane may lie off its drawn one by member_tolerance_m and this many sigmas of the estimate along its normal (a survey turn's drift), its normal within 10 deg of the drawn one");
     ARA_PARAM(v, map_cell_m, "m", "defect-map cell");
     ARA_PARAM(v, plane_tolerance_m, "m", "a depth point this close to a perceived plane is on it (for the map)");
     ARA_PARAM(v, candidate_step_m, "m", "grid of landings over a perceived plane's drawn face");
