@@ -5,8 +5,9 @@
 # Fails on any crash, sanitizer report, leak, uncaught exception, failed property, input slower than
 # 10 s or over the memory limit; the input that did it is kept in $ARA_FUZZ_OUT.
 #
-# A run is a number of inputs from a seed, not a time: the same code gives the same run on any
-# machine at any load (CI's). ARA_FUZZ_SECONDS searches by time instead (a longer, exploratory run).
+# A run is a number of inputs from a seed, not a time: the same build gives the same run at any load
+# (a checkout at another path builds a slightly different binary, docs/fuzzing.md). ARA_FUZZ_SECONDS
+# searches by time instead (a longer, exploratory run).
 #
 #   ARA_FUZZ_RUNS     inputs per target (default 20000)            ARA_FUZZ_TARGETS  names (default all)
 #   ARA_FUZZ_SEED     libFuzzer's seed (default 1)                 ARA_FUZZ_OUT      findings (default out/fuzz)
@@ -73,12 +74,12 @@ for name in "${targets[@]}"; do
   rc=0
   t0=$SECONDS
   # In a directory of its own (fuzz_pcd writes its input there), with -reload=0 (no re-reading of the
-  # corpus directory every second): nothing the run learns from depends on the clock or the path.
+  # corpus directory every second): nothing the run learns from depends on the clock or a temporary path.
   mkdir -p "$work/run/$name"
   (cd "$work/run/$name" && "${fixed[@]}" "$bin/fuzz_$name" "$work/corpus/$name" "${dict[@]}" "${budget[@]}" -reload=0 \
     -timeout=10 -rss_limit_mb=2048 -detect_leaks=1 -seed="$seed" -print_final_stats=1 -artifact_prefix="$out/$name-") \
     > "$log" 2>&1 || rc=$?
-  # stat::number_of_executed_units counts the corpus replay too; "Done N runs" counts the new inputs.
+  # Both count every input run, the corpus replay included: -runs bounds that total.
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
   done_runs=$(sed -n 's/^Done \([0-9]*\) runs.*/\1/p' "$log")
   if [ "$rc" -eq 0 ] && [ -z "$seconds" ] && [ "${done_runs:-0}" -lt "$runs" ]; then

@@ -155,13 +155,16 @@ Cloud read_pcd(const std::string& path) {
   }
   if (header < 0 || blob.fields.empty())
     throw InputError(fmt::format("{}: not a PCD file (no valid header with FIELDS)", path));
-  for (const char name : {'x', 'y', 'z'}) {
+  std::array<std::uint32_t, 3> offsets{};  // of x, y and z in a point's bytes
+  for (std::size_t k = 0; k < 3; ++k) {
+    const char name = "xyz"[k];
     const auto f = field_of(blob, name);
     if (f == blob.fields.end()) throw InputError(fmt::format("{}: PCD file has no float field '{}'", path, name));
-    // Without a valid SIZE line a field can lie beyond the point's bytes: PCL's conversion reads past them.
+    // Without a valid SIZE line a field can lie beyond the point's bytes: reading it would read past them.
     if (f->offset + sizeof(float) > blob.point_step)
       throw InputError(fmt::format("{}: PCD field '{}' at byte {} lies outside the point's {} bytes", path, name,
                                    f->offset, blob.point_step));
+    offsets[k] = f->offset;
   }
   const std::size_t expected = static_cast<std::size_t>(blob.width) * blob.height;
   // readHeader sizes the points' buffer at the POINTS line, with the fields declared so far, and the
@@ -187,8 +190,6 @@ Cloud read_pcd(const std::string& path) {
   // row_step, which PCL's readHeader computes at the WIDTH line from the fields declared so far. A
   // FIELDS, SIZE or COUNT line after WIDTH leaves it stale, and the conversion read past the data.
   // A PCD body is its points back to back, point_step bytes each (PCL's own body readers lay it so).
-  std::array<std::uint32_t, 3> offsets{};
-  for (std::size_t k = 0; k < 3; ++k) offsets[k] = field_of(blob, "xyz"[k])->offset;
   Cloud cloud;
   cloud.width = static_cast<int>(blob.width);
   cloud.height = static_cast<int>(blob.height);
