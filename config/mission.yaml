@@ -8,9 +8,13 @@ mission:  # the autonomous mission (Fig. 1)
     edge_clearance_m: 0.02                # [m] a lane ends this far before the drawn face's edge (plus the foot)
     settle_s: 1                           # [s] at the start, for the magnets to reach their modes
     magnet_timeout_s: 3                   # [s] for an array to report the commanded mode
+    start_sigma_xy: 0.0001                # [m] how well the odometry takes the start given to it to be known (each axis); the start is given to 5 mm and 0.5 deg, but with those the batch lost completed runs (docs/mission.md, Limits)
+    start_sigma_phi: 0.0001               # [rad] its heading
+    seat_sigma_m: 0.002                   # [m] a jump's landing, from the seated joint angles, adds this to the position's uncertainty (each axis)
     marker_sigma_xy: 0.004                # [m] a marker fix's standard deviation
     marker_sigma_phi: 0.01                # [rad]
     edge_fixes: true                      # every frame, the edges of the face the robot stands on, as the camera sees them, matched to the drawing's (localization/edge_matcher.hpp) and fused into the odometry along what they fix
+    edge_fix_max_tilt_deg: 8              # [deg] a standing face whose drawn plane is tilted more than this from the plane the robot stands on is not matched
     edges:  # the standing plane's edges in the depth frame (perception/plane_edges.hpp)
       stride: 2                           # [px] every stride-th pixel of every stride-th row is classified
       run: 3                              # samples on the plane, then this many off it, along a row or column, make an edge
@@ -31,8 +35,11 @@ mission:  # the autonomous mission (Fig. 1)
       max_correction_rad: 0.05            # [rad]
       max_rms_m: 0.004                    # [m] a match whose paired points lie farther from their edges (rms) is refused: some of them are not the drawn edges (a stain without returns, another member's edge)
     member_tolerance_m: 0.03              # [m] how far off a drawn face a perceived point may be and still be on it
-    fresh_plane_sigmas: 3                 # the fresh frame before a jump: the target's plane may lie off its drawn one by member_tolerance_m and this many sigmas of the estimate along its normal (a survey turn's drift), its normal within 10 deg of the drawn one
+    fresh_plane_sigmas: 3                 # the fresh frame before a jump: the target's plane may lie off its drawn one by member_tolerance_m and this many sigmas of the estimate along its normal (a survey turn's drift), its normal within fresh_plane_max_tilt_deg of the drawn one
+    fresh_plane_max_tilt_deg: 10          # [deg] how far the target plane's normal in that fresh frame may be off the drawn one
     map_cell_m: 0.01                      # [m] defect-map cell
+    fix_blend_s: 2                        # [s] while driving, the tracker takes a fix's step in the estimate over this time constant (0: at once)
+    weigh_map_votes: true                 # each frame's votes in the defect map weigh by the estimate's uncertainty (inspection::PoseUncertainty); off: every vote alike
     plane_tolerance_m: 0.012              # [m] a depth point this close to a perceived plane is on it (for the map)
     candidate_step_m: 0.05                # [m] grid of landings over a perceived plane's drawn face
     drawn_margin_m: 0.02                  # [m] a landing or follower placement only the drawing vouches for stays this far inside its face

@@ -40,10 +40,11 @@ Odometry::Odometry(const DriveParams& params, const Pose2& start) : p_(params) {
   P_ = Eigen::Vector4d(1e-8, 1e-8, 1e-8, 1e-4).asDiagonal();  // the start is known; the bias is not
 }
 
-void Odometry::reset_pose(const Pose2& start) {
+void Odometry::reset_pose(const Pose2& start, double sigma_xy, double sigma_phi) {
   x_.head<3>() << start.x, start.y, start.phi;
   const double bias_var = P_(3, 3);
-  P_ = Eigen::Vector4d(1e-8, 1e-8, 1e-8, bias_var).asDiagonal();
+  const double sxy = std::isfinite(sigma_xy) ? std::max(sigma_xy, 1e-4) : 1e-4, sphi = std::isfinite(sigma_phi) ? std::max(sigma_phi, 1e-4) : 1e-4;
+  P_ = Eigen::Vector4d(sxy * sxy, sxy * sxy, sphi * sphi, bias_var).asDiagonal();
 }
 
 void Odometry::still(double gyro, double dt) {

@@ -25,12 +25,19 @@ DefectMap::DefectMap(const SurfaceGrid& grid) : grid_(grid) {
   votes_.assign(n, 0);
 }
 
-void DefectMap::add(const Mask& defect, const core::CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera, const Mask* on_surface) {
+void DefectMap::add(const Mask& defect, const core::CameraIntrinsics& K, const Eigen::Isometry3d& T_world_camera, const Mask* on_surface,
+                    const PoseUncertainty& uncertainty) {
   if (defect.width != K.width || defect.height != K.height)
     throw core::InputError(fmt::format("defect map: a {}x{} mask from a {}x{} camera", defect.width, defect.height, K.width, K.height));
   if (on_surface && (on_surface->width != defect.width || on_surface->height != defect.height))
     throw core::InputError("defect map: the surface mask and the defect mask differ in size");
   if (!T_world_camera.matrix().allFinite()) throw core::InputError("defect map: the camera pose is not finite");
+  if (!(uncertainty.position_m >= 0) || !(uncertainty.heading_rad >= 0) || !std::isfinite(uncertainty.position_m) ||
+      !std::isfinite(uncertainty.heading_rad))
+    throw core::InputError(fmt::format("defect map: the pose's uncertainty must be finite and >= 0 (position {} m, heading {} rad)",
+                                       uncertainty.position_m, uncertainty.heading_rad));
+  const double c2 = grid_.cell * grid_.cell, s2 = uncertainty.position_m * uncertainty.position_m,
+               h2 = uncertainty.heading_rad * uncertainty.heading_rad;
   const Eigen::Isometry3d T_camera_surface = T_world_camera.inverse() * grid_.T_world_surface;
   // The camera must be on the surface's outward side.
   const Eigen::Vector3d eye_in_surface = T_camera_surface.inverse().translation();
@@ -45,16 +52,16 @@ void DefectMap::add(const Mask& defect, const core::CameraIntrinsics& K, const E
       if (u < 0 || v < 0 || u >= K.width || v >= K.height) continue;
       if (on_surface && !on_surface->at(u, v)) continue;
       const std::size_t i = static_cast<std::size_t>(r) * grid_.cols + c;
-      if (votes_[i] == UINT16_MAX) continue;
-      ++votes_[i];
-      defect_votes_[i] += defect.at(u, v) ? 1 : 0;
+      const float w = static_cast<float>(c2 / (c2 + s2 + p.squaredNorm() * h2));
+      votes_[i] += w;
+      if (defect.at(u, v)) defect_votes_[i] += w;
     }
 }
 
 std::vector<std::int8_t> DefectMap::cells() const {
   std::vector<std::int8_t> out(votes_.size(), -1);
   for (std::size_t i = 0; i < votes_.size(); ++i)
-    if (votes_[i]) out[i] = 2 * defect_votes_[i] > votes_[i] ? 1 : 0;
+    if (votes_[i] > 0) out[i] = 2 * defect_votes_[i] > votes_[i] ? 1 : 0;
   return out;
 }
 

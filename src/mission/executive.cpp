@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
 #include "ara/core/error.hpp"
@@ -111,6 +112,12 @@ void MissionParams::validate() const {
   core::require_positive("mission.marker_sigma_phi", marker_sigma_phi);
   core::require_positive("mission.member_tolerance_m", member_tolerance_m);
   core::require_in_range("mission.fresh_plane_sigmas", fresh_plane_sigmas, 0.0, 10.0);
+  core::require_positive("mission.start_sigma_xy", start_sigma_xy);
+  core::require_positive("mission.start_sigma_phi", start_sigma_phi);
+  core::require_non_negative("mission.seat_sigma_m", seat_sigma_m);
+  core::require_in_range("mission.fix_blend_s", fix_blend_s, 0.0, 60.0);
+  core::require_in_range("mission.fresh_plane_max_tilt_deg", fresh_plane_max_tilt_deg, 0.0, 90.0);
+  core::require_in_range("mission.edge_fix_max_tilt_deg", edge_fix_max_tilt_deg, 0.0, 90.0);
   core::require_positive("mission.map_cell_m", map_cell_m);
   core::require_positive("mission.plane_tolerance_m", plane_tolerance_m);
   core::require_positive("mission.candidate_step_m", candidate_step_m);
@@ -186,7 +193,7 @@ struct Executive::Impl {
         reach_radius(reach_radius_of(r.a_to_b)) {
     if (!body.clock || !body.drive || !body.imu || !body.magnets || !body.arm || !body.camera)
       throw core::InputError("mission: the robot's body lacks a part (clock, drive, imu, magnets, arm and camera are all needed)");
-    rebase(start);
+    rebase(start, p.start_sigma_xy, p.start_sigma_phi);
     for (const auto& m : ex.drawing_.members) member_inverse.push_back(m.T_world_member.inverse());
   }
 
@@ -272,9 +279,16 @@ struct Executive::Impl {
   Eigen::Isometry3d world_of(const control::Pose2& q) const {
     return T_world_surface * Eigen::Translation3d(q.x, q.y, 0.0) * Eigen::AngleAxisd(q.phi, Eigen::Vector3d::UnitZ());
   }
-  void rebase(const Eigen::Isometry3d& T_world_base) {
+  // The estimate's standard deviations now: position (the larger axis of its covariance) and heading.
+  std::pair<double, double> pose_sigmas() const {
+    const Eigen::Matrix4d& P = odometry.covariance();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(P.topLeftCorner<2, 2>());
+    return {std::sqrt(std::max(0.0, es.eigenvalues().maxCoeff())), std::sqrt(std::max(0.0, P(2, 2)))};
+  }
+  // A new origin for the odometry, foot A's pose there known to sigma_xy (m) and sigma_phi (rad).
+  void rebase(const Eigen::Isometry3d& T_world_base, double sigma_xy, double sigma_phi) {
     T_world_surface = T_world_base;
-    odometry.reset_pose({});  // the gyro bias learnt so far stays
+    odometry.reset_pose({}, sigma_xy, sigma_phi);  // the gyro bias learnt so far stays
     const hal::WheelTicks k = body.drive->ticks(Foot::a);
     odometry.set_ticks(static_cast<long>(k.left), static_cast<long>(k.right));
   }
@@ -344,13 +358,13 @@ struct Executive::Impl {
   // The edges of the face foot A stands on, as this frame sees them, matched to the drawing's
   // (localization/edge_matcher.hpp) and fused along what they fix. The standing plane is the base
   // plane: the mount is calibrated onto it. A face that is not this plane in the drawing (off by
-  // more than 8 deg) is not matched.
+  // more than edge_fix_max_tilt_deg) is not matched.
   void edge_fix(const hal::DepthFrame& f) {
     if (!p.edge_fixes || standing < 0) return;
     const auto t0 = Clock::now();
     const DrawnMember& dm = ex.drawing_.members[standing];
     const Eigen::Isometry3d T_plane_member = T_world_surface.inverse() * dm.T_world_member;
-    if (T_plane_member.linear()(2, 2) < std::cos(8.0 * std::numbers::pi / 180)) return;
+    if (T_plane_member.linear()(2, 2) < std::cos(p.edge_fix_max_tilt_deg * std::numbers::pi / 180)) return;
     const Eigen::Isometry3d T_camera_base = f.T_base_camera.inverse();
     const double lo = p.perception.preprocess.pass_axis == 2 ? p.perception.preprocess.pass_min : 0.0;
     const double hi = p.perception.preprocess.pass_axis == 2 ? p.perception.preprocess.pass_max : 1e9;
@@ -463,6 +477,10 @@ struct Executive::Impl {
         ++hits[m];
       }
     std::optional<inspection::Mask> defect;
+    // Each frame's votes weigh by how well the estimate knows where it looks: a frame taken just
+    // after a fix outweighs one from late in a survey turn where they see the same cells.
+    const auto [sigma_xy, sigma_phi] = pose_sigmas();
+    const inspection::PoseUncertainty uncertainty{p.weigh_map_votes ? sigma_xy : 0.0, p.weigh_map_votes ? sigma_phi : 0.0};
     for (int m = 0; m < n_members; ++m) {
       if (hits[m] < 200) continue;
       if (!defect) defect = segmenter->segment(half(f.rgb));
@@ -479,7 +497,7 @@ struct Executive::Impl {
         g.rows = std::max(1, static_cast<int>(std::ceil(box.sizes().y() / g.cell)));
         mi.map = std::make_shared<inspection::DefectMap>(g);
       }
-      mi.map->add(*defect, K, T_world_camera, &on[m]);
+      mi.map->add(*defect, K, T_world_camera, &on[m], uncertainty);
       ++mi.frames;
     }
     report().cnn_ms += ms_since(t0);
@@ -852,7 +870,12 @@ struct Executive::Impl {
       const Eigen::Isometry3d T_world_a = rec.T_world_b_landed * robot.b_to_a.forward(q_follow);
       if (!magnet(Foot::a, MagnetMode::untouched) || !magnet(Foot::b, MagnetMode::untouched))
         return finish(false, "to_mobile", "the arrays did not return to untouched");
-      rebase(T_world_a);
+      // The landing is where the estimate before the jump and the measured joint angles put it: its
+      // heading error turns the jump's length into position error, and the seat adds its own. Until
+      // 2026-12-22 it was taken as known to 0.1 mm (two_slabs seed 1: 25 mm off on the wall).
+      const auto [sxy, sphi] = pose_sigmas();
+      const double lever = (T_world_a.translation() - estimate().translation()).norm();
+      rebase(T_world_a, std::sqrt(sxy * sxy + lever * lever * sphi * sphi + p.seat_sigma_m * p.seat_sigma_m), sphi);
       rec.T_world_a_after = T_world_a;
       return finish(true, "jumped", "");
     }
@@ -872,7 +895,7 @@ struct Executive::Impl {
     auto on_target = [&](const perception::SurfaceReport& sr, bool loose) {
       const Eigen::Vector3d c = T_world_base * sr.centroid, n = T_world_base.linear() * sr.normal;
       if (!loose) return member_at(ex.drawing_, c, p.member_tolerance_m) == target;
-      return std::abs(n.dot(drawn_n)) >= std::cos(10.0 * std::numbers::pi / 180) && member_at(ex.drawing_, c, tol) == target;
+      return std::abs(n.dot(drawn_n)) >= std::cos(p.fresh_plane_max_tilt_deg * std::numbers::pi / 180) && member_at(ex.drawing_, c, tol) == target;
     };
     const perception::SurfaceReport* seen = nullptr;  // within member_tolerance_m first, as before
     for (bool loose : {false, true})
@@ -997,21 +1020,32 @@ struct Executive::Impl {
     control::Pose2 at_frame = q0;
     const double per_wheel = 1.0 / p.drive.wheel_radius;
     bool edge = false;
+    // A fix (a marker, the edges) moves the estimate in a step; the tracker takes it over
+    // fix_blend_s. A step straight into the tracker asks for a turn the skid cannot give (5 mm
+    // across at the 3 cm lookahead: 1 rad/s), and the feet slip: generated seed 5 lost 45 mm along
+    // its lane so, once its start was known to 5 mm (2026-12-22).
+    Eigen::Vector3d blend = Eigen::Vector3d::Zero();  // the tracker's pose less the estimate (x, y, phi)
+    const double fade = p.fix_blend_s > 0 ? std::exp(-dt / p.fix_blend_s) : 0.0;
     while (alive && !faulted) {
       if (!wait(dt)) break;
       odometry_step(dt);
       if (!magnets_healthy()) break;
       const control::Pose2 q = odometry.pose();
       if (ctl.done(q, now() - t0) || now() - t0 > p.tracking.timeout_s) break;
+      blend *= fade;
+      const control::Pose2 q_track{q.x + blend.x(), q.y + blend.y(), control::wrap_angle(q.phi + blend.z())};
       double vl = 0, vr = 0;
-      ctl.step(q, now() - t0, dt, vl, vr);
+      ctl.step(q_track, now() - t0, dt, vl, vr);
       body.drive->command(Foot::a, vl * per_wheel, vr * per_wheel);
       body.drive->command(Foot::b, -vr * per_wheel, -vl * per_wheel);  // foot B faces backwards: its left wheel is on our right
       if (std::hypot(q.x - at_frame.x, q.y - at_frame.y) >= p.frame_every_m) {
         at_frame = q;
         // A landing in view ends the lane; `none` (the surface ends, nothing to land on seen yet)
         // does not: the drawn face still bounds the lane, and a closer view may show the landing.
-        if (look().mode == perception::Mode::inchworm && watch_edge) {
+        const bool inchworm = look().mode == perception::Mode::inchworm;
+        const control::Pose2 fixed = odometry.pose();
+        blend += Eigen::Vector3d(q.x - fixed.x, q.y - fixed.y, control::wrap_angle(q.phi - fixed.phi));
+        if (inchworm && watch_edge) {
           edge = true;
           break;
         }
@@ -1331,7 +1365,10 @@ struct Executive::Impl {
     }
     if (!settle(p.settle_s)) return end(MissionStatus::aborted);
     if (!magnets_healthy()) return end(MissionStatus::aborted);
-    rebase(estimate());
+    {
+      const auto [sxy, sphi] = pose_sigmas();
+      rebase(estimate(), sxy, sphi);
+    }
     enter(Mode::localise, "first frame: markers, switching decision, inspection");
     look();
     int current = member_at(ex.drawing_, estimate().translation(), p.member_tolerance_m);

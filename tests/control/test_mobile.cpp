@@ -95,6 +95,28 @@ TEST(Odometry, ASkiddingTurnDoesNotCorruptTheGyroBias) {
 // At rest, the simulation's gyro (0.003 rad/s bias, 0.002 rad/s white noise per 50 Hz sample): one
 // second of still() learns the bias to its noise over 50 samples (0.00028 rad/s), within 0.001 on
 // every seed, and holds the heading where update() integrates the gyro's noise into it.
+// A reset states how well the new pose is known, and a fix then moves the estimate by the Kalman
+// share of its offset: a start known to 5 mm takes 61 % of a 4 mm marker's 10 mm offset; one
+// known to the default 0.1 mm hardly moves (the reset of every start and landing until 2026-12-22).
+TEST(Odometry, AResetStatesHowWellThePoseIsKnown) {
+  DriveParams d;
+  Odometry known(d, {}), sure(d, {});
+  known.reset_pose({1.0, 2.0, 0.3}, 0.005, 0.01);
+  sure.reset_pose({1.0, 2.0, 0.3});
+  EXPECT_NEAR(known.covariance()(0, 0), 25e-6, 1e-12);
+  EXPECT_NEAR(known.covariance()(2, 2), 1e-4, 1e-12);
+  const double bias_var = known.covariance()(3, 3);
+  for (Odometry* o : {&known, &sure}) o->correct({1.01, 2.0, 0.3}, 0.004, 0.01);
+  EXPECT_NEAR(known.pose().x - 1.0, 0.01 * 25.0 / (25.0 + 16.0), 1e-6);
+  EXPECT_LT(sure.pose().x - 1.0, 1e-5);
+  EXPECT_EQ(known.covariance()(3, 3), bias_var) << "the bias's variance stays";
+  // Not finite or below the floor: the floor (0.1 mm, 1e-4 rad).
+  Odometry odd(d, {});
+  odd.reset_pose({}, std::nan(""), -1.0);
+  EXPECT_NEAR(odd.covariance()(0, 0), 1e-8, 1e-15);
+  EXPECT_NEAR(odd.covariance()(2, 2), 1e-8, 1e-15);
+}
+
 TEST(Odometry, AtRestTheGyroLearnsItsBias) {
   DriveParams d;
   const double bias = 0.003;

@@ -336,3 +336,39 @@ TEST(DefectMap, ProjectsMasksOntoTheSurfaceExactly) {
   EXPECT_EQ(none.seen_fraction(), 0.0);
   EXPECT_THROW(none.add(Mask(3, 3), v0.K, v0.T_world_camera), core::InputError);
 }
+
+// Three frames of the x > 0 half: one whose pose is known to 1 mm, two registered 3 cm off along x
+// and known to be that uncertain. Every vote alike, the two outvote the one on the band 0 < x < 3 cm;
+// weighted by their poses' uncertainty, the one that knows where it looked wins.
+TEST(DefectMap, VotesWeighByHowWellThePoseIsKnown) {
+  inspection::SurfaceGrid g;
+  g.T_world_surface = Eigen::Translation3d(0.3, -0.2, 0.1) * Eigen::AngleAxisd(0.4, Eigen::Vector3d(0, 1, 1).normalized());
+  g.origin = {-0.2, -0.15};
+  g.cell = 0.005;
+  g.cols = 80, g.rows = 60;
+  const PlaneView pv = view_of(g.T_world_surface, {0.0, 0.0}, 0.4, 0.0);
+  const Eigen::Isometry3d off = g.T_world_surface * Eigen::Translation3d(0.03, 0, 0) * g.T_world_surface.inverse() * pv.T_world_camera;
+  auto wrong_in_band = [&](bool weighted) {
+    inspection::DefectMap map(g);
+    const inspection::PoseUncertainty known{0.001, 0.0005}, unsure{0.03, 0.01};
+    map.add(pv.mask, pv.K, pv.T_world_camera, nullptr, weighted ? known : inspection::PoseUncertainty{});
+    for (int k = 0; k < 2; ++k) map.add(pv.mask, pv.K, off, nullptr, weighted ? unsure : inspection::PoseUncertainty{});
+    const auto cells = map.cells();
+    int wrong = 0, band = 0;
+    for (int r = 0; r < g.rows; ++r)
+      for (int c = 0; c < g.cols; ++c) {
+        const double x = g.centre(c, r).x();
+        const auto v = cells[static_cast<std::size_t>(r) * g.cols + c];
+        if (v < 0 || x < 2 * g.cell || x > 0.03 - 2 * g.cell) continue;
+        ++band;
+        wrong += v != 1;
+      }
+    EXPECT_GT(band, 100);
+    return wrong;
+  };
+  EXPECT_EQ(wrong_in_band(false) > 100, true) << "every vote alike: the two mis-registered frames win the band";
+  EXPECT_EQ(wrong_in_band(true), 0) << "weighted: the frame that knows its pose wins";
+  inspection::DefectMap map(g);
+  EXPECT_THROW(map.add(pv.mask, pv.K, pv.T_world_camera, nullptr, {-0.001, 0.0}), core::InputError);
+  EXPECT_THROW(map.add(pv.mask, pv.K, pv.T_world_camera, nullptr, {0.0, std::nan("")}), core::InputError);
+}

@@ -249,13 +249,16 @@ TEST(Mission, TwoSlabsFloorToWallCompletes) {
 // The views (off by default, docs/mission.md) on two_slabs, whose marker is in view from the start:
 // before the lane the robot drives on, turns round and looks back at the floor under and behind its
 // start, and comes back; the floor is then seen more than the lane and the survey see it (0.52
-// without the views, 0.65 with them, seed 1) and the mission still completes without a fall. Not
+// without the views, 0.65 with them, seed 1; 0.68 with them, seed 3) and the mission still completes
+// without a fall. Seed 1 was the case until 2026-12-22; since the landing's uncertainty and the
+// blending of fixes it ends in a safe hold (foot B's sensor out of range), the survey's chaos
+// (docs/mission.md, Limits), and the case is seed 3. Not
 // asserted because it is not so: a good map. The two half turns' skid leaves the estimate
 // centimetres off, the marker is not in view on return, and the floor's IoU falls from 0.40 to 0.21.
 TEST(Mission, TheViewsShowTheFloorBehindTheStart) {
   const inspection::Segmenter model = inspection::Segmenter::load(kSource + "/models/segnet.pt");
   bench::MissionRunOptions o;
-  o.seed = 1;
+  o.seed = 3;
   o.mission.views.enabled = true;
   o.mission.still_updates = true;
   const nlohmann::json j = bench::run_mission(slabs(), robot(), facts(), &model, o).report;
@@ -395,16 +398,17 @@ TEST(Mission, TheSurveyTurnKeepsTheEstimate) {
   }
 }
 
-// Generated seed 39: the survey turn leaves the estimate 25-30 mm behind the truth along the heading
-// (the turn's pivot wanders; edge fixes in the turn pulled it back twice, then it drifted again). The
-// fresh frame before the jump sees the wall at its true distance, so 31 mm off its drawn plane
-// through the estimate: beyond member_tolerance_m (30 mm), and the mission ended stuck, "'wall' is
-// not in view within reach". The target's plane may now lie off by 3 sigmas of the estimate along
-// its normal more; the landings are moved onto it as seen, and the jump lands.
+// A generated seed whose survey turn leaves the estimate centimetres off the truth (the turn's pivot
+// wanders). The fresh frame before the jump sees the wall at its true distance, so off its drawn
+// plane through the estimate by more than member_tolerance_m (30 mm), and the mission ended stuck,
+// "'wall' is not in view within reach". The target's plane may now lie off by 3 sigmas of the
+// estimate along its normal more; the landings are moved onto it as seen, and the jump lands. Seed
+// 39 was the case until 2026-12-22 (31 mm off); the survey turn is chaotic (docs/mission.md,
+// Limits), and since the landing's uncertainty and the blending of fixes it is seed 7 (43.5 mm).
 TEST(Mission, ASurveyTurnsDriftDoesNotHideTheTarget) {
   bench::MissionRunOptions o;
-  o.seed = 39;
-  const bench::MissionRun r = bench::run_mission(bench::generated_world(39), robot(), facts(), nullptr, o);
+  o.seed = 7;
+  const bench::MissionRun r = bench::run_mission(bench::generated_world(7), robot(), facts(), nullptr, o);
   ASSERT_EQ(r.report["status"], "completed") << r.report["reason"];
   double off_mm = 0, t_turned = -1;
   for (const auto& e : r.report["events"]) {

@@ -55,9 +55,11 @@ struct DriveParams {
 class Odometry {
  public:
   Odometry(const DriveParams& params, const Pose2& start);
-  /// A new origin (the pose known exactly, e.g. after a jump): the pose is set and its covariance
-  /// cleared; the gyro bias learnt so far, and its variance, are kept.
-  void reset_pose(const Pose2& start);
+  /// A new origin (a start, a jump's landing): the pose is set, known to sigma_xy (m, each axis) and
+  /// sigma_phi (rad), at least 0.1 mm and 1e-4 rad (the default); the gyro's bias and its variance
+  /// stay. Until 2026-12-22 every reset made the pose known to 0.1 mm, and the fixes after it hardly
+  /// moved it (a marker's 4 mm against 0.1 mm: 0.06 % of its offset).
+  void reset_pose(const Pose2& start, double sigma_xy = 1e-4, double sigma_phi = 1e-4);
   /// One step from the encoder counts and the gyro reading; no allocation.
   void update(long ticks_left, long ticks_right, double gyro, double dt);
   /// The encoders' counts now, so that the next update() counts from them (after a reset or when

@@ -1,6 +1,6 @@
 #pragma once
 // A corrosion map of one member's surface: segmented images projected onto the surface with the
-// camera pose, merged by majority vote per cell.
+// camera pose, merged by a majority vote per cell, each vote weighted by how well its pose is known.
 #include <cstdint>
 #include <vector>
 
@@ -26,16 +26,27 @@ struct SurfaceGrid {
 /// the top; for maps and their ground truth alike.
 core::RgbImage cells_image(int cols, int rows, const std::vector<std::int8_t>& cells);
 
+/// How well a camera pose is known: the standard deviations of its position along the surface (m)
+/// and of its rotation about the surface's normal (rad). A vote from range r weighs
+/// cell^2 / (cell^2 + position^2 + (r heading)^2): 1 for a pose known exactly.
+struct PoseUncertainty {
+  double position_m = 0.0;
+  double heading_rad = 0.0;
+};
+
 class DefectMap {
  public:
   explicit DefectMap(const SurfaceGrid& grid);
   /// Adds one segmented image taken from T_world_camera (optical frame). Every cell whose centre is
   /// in front of the camera, on the camera's side of the surface and inside the image votes with
   /// the mask pixel it projects to. `on_surface` (optional, the mask's size, > 0 = the pixel sees
-  /// this surface) excludes occluders and other members. Throws InputError on size mismatches.
+  /// this surface) excludes occluders and other members. Each vote is weighted by `uncertainty`
+  /// (PoseUncertainty; the default: every vote alike). Throws InputError on size mismatches and on
+  /// an uncertainty that is negative or not finite.
   void add(const Mask& defect, const core::CameraIntrinsics& intrinsics, const Eigen::Isometry3d& T_world_camera,
-           const Mask* on_surface = nullptr);
-  /// Per cell (row-major, row 0 at origin.y): -1 never seen, 0 healthy, 1 defect (majority of votes).
+           const Mask* on_surface = nullptr, const PoseUncertainty& uncertainty = {});
+  /// Per cell (row-major, row 0 at origin.y): -1 never seen, 0 healthy, 1 defect (the weighted
+  /// majority of its votes; a tie is healthy).
   std::vector<std::int8_t> cells() const;
   double seen_fraction() const;    // of all cells
   double defect_fraction() const;  // of the seen cells
@@ -45,7 +56,7 @@ class DefectMap {
 
  private:
   SurfaceGrid grid_;
-  std::vector<std::uint16_t> defect_votes_, votes_;
+  std::vector<float> defect_votes_, votes_;  // summed weights
 };
 
 }  // namespace ara::inspection
