@@ -92,9 +92,6 @@ TEST(Odometry, ASkiddingTurnDoesNotCorruptTheGyroBias) {
   EXPECT_LT(ekf.covariance()(0, 0), 1e-7);
 }
 
-// At rest, the simulation's gyro (0.003 rad/s bias, 0.002 rad/s white noise per 50 Hz sample): one
-// second of still() learns the bias to its noise over 50 samples (0.00028 rad/s), within 0.001 on
-// every seed, and holds the heading where update() integrates the gyro's noise into it.
 // A reset states how well the new pose is known, and a fix then moves the estimate by the Kalman
 // share of its offset: a start known to 5 mm takes 61 % of a 4 mm marker's 10 mm offset; one
 // known to the default 0.1 mm hardly moves (the reset of every start and landing until 2026-12-22).
@@ -117,6 +114,9 @@ TEST(Odometry, AResetStatesHowWellThePoseIsKnown) {
   EXPECT_NEAR(odd.covariance()(2, 2), 1e-8, 1e-15);
 }
 
+// At rest, the simulation's gyro (0.003 rad/s bias, 0.002 rad/s white noise per 50 Hz sample): one
+// second of still() learns the bias to its noise over 50 samples (0.00028 rad/s), within 0.001 on
+// every seed, and holds the heading where update() integrates the gyro's noise into it.
 TEST(Odometry, AtRestTheGyroLearnsItsBias) {
   DriveParams d;
   const double bias = 0.003;

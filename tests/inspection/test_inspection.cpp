@@ -366,7 +366,7 @@ TEST(DefectMap, VotesWeighByHowWellThePoseIsKnown) {
     EXPECT_GT(band, 100);
     return wrong;
   };
-  EXPECT_EQ(wrong_in_band(false) > 100, true) << "every vote alike: the two mis-registered frames win the band";
+  EXPECT_GT(wrong_in_band(false), 100) << "every vote alike: the two mis-registered frames win the band";
   EXPECT_EQ(wrong_in_band(true), 0) << "weighted: the frame that knows its pose wins";
   inspection::DefectMap map(g);
   EXPECT_THROW(map.add(pv.mask, pv.K, pv.T_world_camera, nullptr, {-0.001, 0.0}), core::InputError);
