@@ -57,7 +57,7 @@ double median_of(std::vector<double> v) {
 
 nlohmann::json batch_summary(const std::vector<nlohmann::json>& reports) {
   std::map<std::string, int> status, reasons;
-  std::vector<double> coverage, iou, rt;
+  std::vector<double> coverage, ceiling, of_ceiling, iou, rt;
   int fell = 0, attempted = 0, succeeded = 0;
   nlohmann::json runs = nlohmann::json::array();
   for (const auto& r : reports) {
@@ -75,6 +75,8 @@ nlohmann::json batch_summary(const std::vector<nlohmann::json>& reports) {
     for (const auto& m : r.at("members"))
       if (m.at("visited").get<bool>()) {
         coverage.push_back(m.at("coverage").get<double>());
+        ceiling.push_back(m.at("coverage_ceiling").get<double>());
+        if (ceiling.back() > 0) of_ceiling.push_back(coverage.back() / ceiling.back());
         if (!m.at("defect_iou").is_null()) iou.push_back(m.at("defect_iou").get<double>());
       }
     runs.push_back({{"world", r.at("world")}, {"status", s}, {"reason", r.at("reason")}, {"fell", r.at("fell")}});
@@ -88,6 +90,8 @@ nlohmann::json batch_summary(const std::vector<nlohmann::json>& reports) {
           {"completed_fraction", n ? static_cast<double>(status["completed"]) / n : 0.0},
           {"failure_reasons", reasons},
           {"median_coverage", median_of(coverage)},
+          {"median_coverage_ceiling", median_of(ceiling)},
+          {"median_coverage_of_ceiling", median_of(of_ceiling)},
           {"median_defect_iou", median_of(iou)},
           {"jumps", {{"attempted", attempted}, {"succeeded", succeeded}}},
           {"median_realtime_factor", median_of(rt)},
@@ -95,10 +99,11 @@ nlohmann::json batch_summary(const std::vector<nlohmann::json>& reports) {
 }
 
 std::string batch_text(const nlohmann::json& s) {
-  std::string t = fmt::format("batch of {}: {} completed, {} fell, {} stuck, {} aborted; median coverage {:.1f} %, median defect IoU {:.3f}; "
-                              "jumps {}/{}; median {:.1f}x real time\n",
+  std::string t = fmt::format("batch of {}: {} completed, {} fell, {} stuck, {} aborted; median coverage {:.1f} % (the camera's ceiling {:.1f} %, "
+                              "coverage / ceiling {:.1f} %), median defect IoU {:.3f}; jumps {}/{}; median {:.1f}x real time\n",
                               s["runs"].get<int>(), s["completed"].get<int>(), s["fell"].get<int>(), s["stuck"].get<int>(), s["aborted"].get<int>(),
-                              100 * s["median_coverage"].get<double>(), s["median_defect_iou"].get<double>(), s["jumps"]["succeeded"].get<int>(),
+                              100 * s["median_coverage"].get<double>(), 100 * s["median_coverage_ceiling"].get<double>(),
+                              100 * s["median_coverage_of_ceiling"].get<double>(), s["median_defect_iou"].get<double>(), s["jumps"]["succeeded"].get<int>(),
                               s["jumps"]["attempted"].get<int>(), s["median_realtime_factor"].get<double>());
   for (const auto& [why, count] : s["failure_reasons"].items()) t += fmt::format("  {:>4} x {}\n", count.get<int>(), why);
   return t;

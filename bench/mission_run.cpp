@@ -19,6 +19,7 @@
 #include "ara/core/region_raster.hpp"
 #include "ara/inspection/defect_map.hpp"
 #include "ara/mission/executive.hpp"
+#include "ara/mission/views.hpp"
 #include "ara/planning/jump_executor.hpp"
 #include "ara/sim/scenarios.hpp"
 #include "ara/sim/scene.hpp"
@@ -84,6 +85,13 @@ struct MemberScore {
   int frames = 0;
 };
 
+// A marker's decal covers the steel under it: no coverage or IoU is asked of it.
+bool under_decal(const world::World& w, const world::Member& m, const Eigen::Vector2d& xy) {
+  for (const world::Marker& mk : w.markers)
+    if (mk.member == m.name && (Eigen::Rotation2Dd(-mk.yaw) * (xy - mk.xy)).cwiseAbs().maxCoeff() < 0.7 * mk.size) return true;
+  return false;
+}
+
 // A member's coverage and IoU: the built face's cells looked up in the robot's map (drawn frame).
 MemberScore score(const world::World& w, const world::Member& m, const mission::MemberInspection* mi, double cell) {
   MemberScore s;
@@ -94,17 +102,12 @@ MemberScore score(const world::World& w, const world::Member& m, const mission::
   const inspection::SurfaceGrid& g = mi->map->grid();
   const std::vector<std::int8_t> cells = mi->map->cells();
   const Eigen::Isometry3d T_drawn_built = g.T_world_surface.inverse() * m.pose;
-  auto under_decal = [&](const Eigen::Vector2d& xy) {
-    for (const world::Marker& mk : w.markers)
-      if (mk.member == m.name && (Eigen::Rotation2Dd(-mk.yaw) * (xy - mk.xy)).cwiseAbs().maxCoeff() < 0.7 * mk.size) return true;
-    return false;
-  };
   const Eigen::AlignedBox2d b = bounds(m.face);
   long on_face = 0, seen = 0, tp = 0, fp = 0, fn = 0;
   for (double y = b.min().y() + cell / 2; y < b.max().y(); y += cell)
     for (double x = b.min().x() + cell / 2; x < b.max().x(); x += cell) {
       const Eigen::Vector2d xy(x, y);
-      if (!raster.contains(xy) || under_decal(xy)) continue;
+      if (!raster.contains(xy) || under_decal(w, m, xy)) continue;
       ++on_face;
       const Eigen::Vector2d d = (T_drawn_built * Eigen::Vector3d(x, y, 0)).head<2>() - g.origin;
       const int c = static_cast<int>(std::floor(d.x() / g.cell)), r = static_cast<int>(std::floor(d.y() / g.cell));
@@ -118,6 +121,37 @@ MemberScore score(const world::World& w, const world::Member& m, const mission::
   s.coverage = on_face ? static_cast<double>(seen) / on_face : 0;
   if (m.corrosion && tp + fp + fn > 0) s.iou = static_cast<double>(tp) / (tp + fp + fn);
   return s;
+}
+
+// The coverage ceiling of each member: the fraction of its face (a sample every `step` m, as
+// `score` counts it) that the camera sees from some stance of the mobile robot on any standable
+// member, nothing occluding (mission::seeable). What lies outside it no mission can map: the
+// camera looks down ahead from foot A (0.33-0.68 m ahead on level steel), so the steel under the
+// robot's start is seen only from far enough along a face to turn round and look back.
+std::vector<double> coverage_ceilings(const world::World& w, const mission::Drawing& drawing, const mission::MissionParams& mp,
+                                      const core::RobotFacts& facts, double step) {
+  std::vector<Eigen::Isometry3d> stances;
+  for (const world::Member& m : w.members) {
+    const int di = drawing.find(m.name);
+    if (di < 0 || !drawing.members[di].standable) continue;
+    const std::vector<Eigen::Isometry3d> on = mission::stances_on(m.pose, m.face, mp.jump.mobile, facts.foot_body.head<2>(), 0.03, 15 * kPi / 180);
+    stances.insert(stances.end(), on.begin(), on.end());
+  }
+  std::vector<double> out;
+  for (const world::Member& m : w.members) {
+    const core::RegionRaster raster(m.face, world::kFaceTexel);
+    const Eigen::AlignedBox2d b = bounds(m.face);
+    std::vector<Eigen::Vector3d> points, normals;
+    for (double y = b.min().y() + step / 2; y < b.max().y(); y += step)
+      for (double x = b.min().x() + step / 2; x < b.max().x(); x += step)
+        if (raster.contains({x, y}) && !under_decal(w, m, {x, y})) {
+          points.push_back(m.pose * Eigen::Vector3d(x, y, 0));
+          normals.push_back(m.pose.linear().col(2));
+        }
+    const std::vector<char> seen = mission::seeable(points, normals, stances, mp.camera, facts.T_base_camera, mp.inspect_range_m);
+    out.push_back(points.empty() ? 0.0 : static_cast<double>(std::count(seen.begin(), seen.end(), 1)) / points.size());
+  }
+  return out;
 }
 
 // ---- pictures ----
@@ -437,6 +471,7 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
   std::vector<double> coverage;
   const mission::Drawing& drawing = ex.drawing();
   const std::set<int> route(rep.route.begin(), rep.route.end());
+  const std::vector<double> ceilings = coverage_ceilings(w, drawing, mp, facts, 0.02);
   for (std::size_t i = 0; i < w.members.size(); ++i) {
     const int di = drawing.find(w.members[i].name);
     const mission::MemberInspection* mi = di >= 0 ? &rep.members[di] : nullptr;
@@ -449,6 +484,7 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
                        {"visited", visited},
                        {"frames", s.frames},
                        {"coverage", s.coverage},
+                       {"coverage_ceiling", ceilings[i]},
                        {"defect_iou", s.iou ? nlohmann::json(*s.iou) : nlohmann::json(nullptr)}});
   }
   std::vector<double> loc;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "ara/core/error.hpp"
 #include "ara/core/validate.hpp"
 
@@ -117,6 +119,63 @@ std::optional<ViewMove> next_view(const std::vector<Eigen::Vector3d>& unseen, in
     }
   }
   return best;
+}
+
+std::vector<Eigen::Isometry3d> stances_on(const Eigen::Isometry3d& T_world_member, const core::Region& face, const Eigen::Isometry3d& T_a_b,
+                                          const Eigen::Vector2d& foot_body, double step_m, double step_rad) {
+  core::require_positive("stances_on: step_m", step_m);
+  core::require_positive("stances_on: step_rad", step_rad);
+  core::require_positive("stances_on: foot_body length", foot_body.x());
+  core::require_positive("stances_on: foot_body width", foot_body.y());
+  Eigen::AlignedBox2d box;
+  for (const auto& v : face.outline) box.extend(v);
+  std::vector<Eigen::Isometry3d> out;
+  if (box.isEmpty()) return out;
+  const Eigen::Vector2d half = 0.5 * foot_body;
+  const Eigen::Vector2d b = T_a_b.translation().head<2>();  // foot B in foot A's frame (the face's plane)
+  const Eigen::Matrix2d R_ab = T_a_b.linear().topLeftCorner<2, 2>();
+  const int headings = std::max(1, static_cast<int>(std::round(2 * std::numbers::pi / step_rad)));
+  for (double y = box.min().y(); y <= box.max().y() + 1e-9; y += step_m)
+    for (double x = box.min().x(); x <= box.max().x() + 1e-9; x += step_m) {
+      const Eigen::Vector2d a(x, y);
+      if (!face.contains(a)) continue;
+      for (int k = 0; k < headings; ++k) {
+        const double phi = 2 * std::numbers::pi * k / headings;
+        const Eigen::Rotation2Dd R(phi);
+        bool ok = true;
+        for (int foot = 0; foot < 2 && ok; ++foot)
+          for (double u : {-1.0, 1.0})
+            for (double v : {-1.0, 1.0}) {
+              const Eigen::Vector2d c = Eigen::Vector2d(u * half.x(), v * half.y());
+              ok = ok && face.contains(a + R * (foot == 0 ? c : Eigen::Vector2d(b + R_ab * c)));
+            }
+        if (ok) out.push_back(T_world_member * Eigen::Translation3d(x, y, 0.0) * Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ()));
+      }
+    }
+  return out;
+}
+
+std::vector<char> seeable(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals, const std::vector<Eigen::Isometry3d>& stances,
+                          const core::CameraIntrinsics& camera, const Eigen::Isometry3d& T_base_camera, double range_m) {
+  core::require_positive("seeable: range_m", range_m);
+  if (normals.size() != points.size())
+    throw core::InputError(fmt::format("seeable: {} points but {} normals", points.size(), normals.size()));
+  ViewModel m;
+  m.camera = camera;
+  m.range_m = range_m;
+  ViewParams whole;
+  whole.image_margin = 0.0;
+  std::vector<char> seen(points.size(), 0);
+  std::size_t left = points.size();
+  for (const Eigen::Isometry3d& T_world_a : stances) {
+    if (left == 0) break;
+    const Frame f{(T_world_a * T_base_camera).inverse()};
+    const Eigen::Vector3d eye = (T_world_a * T_base_camera).translation();
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (!seen[i] && (points[i] - eye).squaredNorm() <= range_m * range_m && normals[i].dot(eye - points[i]) > 0 && in_view(m, whole, f, points[i]))
+        seen[i] = 1, --left;
+  }
+  return seen;
 }
 
 }  // namespace ara::mission

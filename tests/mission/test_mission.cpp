@@ -150,7 +150,8 @@ TEST(Generated, BatchSummaryCountsAndMedians) {
     return nlohmann::json{{"world", "w"}, {"status", status}, {"reason", reason}, {"fell", fell},
                           {"jumps", {{"attempted", std::size_t{1}}, {"succeeded", status == "completed" ? 1 : 0}}},
                           {"realtime_factor", rt},
-                          {"members", {{{"visited", true}, {"coverage", cov}, {"defect_iou", iou}}, {{"visited", false}, {"coverage", 0.0}, {"defect_iou", nullptr}}}}};
+                          {"members", {{{"visited", true}, {"coverage", cov}, {"coverage_ceiling", 0.8}, {"defect_iou", iou}},
+                                       {{"visited", false}, {"coverage", 0.0}, {"coverage_ceiling", 0.8}, {"defect_iou", nullptr}}}}};
   };
   const nlohmann::json s = bench::batch_summary({report("completed", "", false, 0.5, 0.6, 20), report("completed", "", false, 0.7, 0.8, 30),
                                                  report("stuck", "the jump could not be planned: unreachable (J1 0.77 rad); 1: ...", false, 0.3, 0.4, 10),
@@ -162,6 +163,8 @@ TEST(Generated, BatchSummaryCountsAndMedians) {
   EXPECT_EQ(s["fell"], 1);
   EXPECT_DOUBLE_EQ(s["completed_fraction"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(s["median_coverage"].get<double>(), 0.4);
+  EXPECT_DOUBLE_EQ(s["median_coverage_ceiling"].get<double>(), 0.8);
+  EXPECT_DOUBLE_EQ(s["median_coverage_of_ceiling"].get<double>(), 0.5);  // of 0.25, 0.375, 0.625, 0.875
   EXPECT_DOUBLE_EQ(s["median_defect_iou"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(s["median_realtime_factor"].get<double>(), 15.0);
   EXPECT_EQ(s["jumps"]["attempted"], 4);
@@ -238,6 +241,14 @@ TEST(Mission, TwoSlabsFloorToWallCompletes) {
   for (const auto& e : j["events"]) turns += e["what"].get<std::string>().find("survey: turned 35") != std::string::npos;
   EXPECT_EQ(turns, 1);
   EXPECT_GT(member(j, "floor_slab")["coverage"].get<double>(), 0.45);
+  // What any stance could show the camera (mission::seeable): on the 1.2 m floor not a patch of
+  // about 0.2 x 0.3 m in its middle, which the camera sees neither looking ahead from behind nor
+  // looking back from ahead of it (the 0.49 m long pair does not fit there); 0.875 on a 5 cm grid
+  // worked out apart from this code. The wall's, seen from the floor and from on it: nearly whole.
+  EXPECT_NEAR(member(j, "floor_slab")["coverage_ceiling"].get<double>(), 0.89, 0.03);
+  EXPECT_GT(member(j, "wall_slab")["coverage_ceiling"].get<double>(), 0.93);
+  for (const char* m : {"floor_slab", "wall_slab"})  // the map's 1 cm cells against the ceiling's 2 cm samples
+    EXPECT_LT(member(j, m)["coverage"].get<double>(), member(j, m)["coverage_ceiling"].get<double>() + 0.02) << m;
   // Where the camera looked, the map agrees with the true corrosion (the CNN's own IoU is ~0.7 on
   // near views; the survey's are up to 1 m away and oblique). The floor's was 0.40-0.48 on the ideal
   // camera and is 0.398 on the realistic one (dropout, shadows, the mount's error): the bound is 0.35.

@@ -182,3 +182,50 @@ TEST(Views, NoTurnWhereNoneFits) {
   bad.sample_m = 0.0;
   EXPECT_THROW(mission::next_view(unseen, 100, start, m, bad), core::ParameterError);
 }
+
+// The mobile robot's stances on a 1.0 x 0.4 m face ([-0.5, 0.5] x [-0.2, 0.2]), a 5 cm grid and
+// 15 deg headings: both 0.19 x 0.21 m foot bodies inside it, foot B 0.30 m behind foot A. Along +x
+// foot A's x lies in [-0.105, 0.405] (foot B's rear and foot A's front inside) and |y| <= 0.095:
+// 11 x 3 = 33 stances. Across (90 deg) the 0.49 m long pair does not fit the 0.4 m width.
+TEST(Views, StancesKeepBothFeetOnTheFace) {
+  const core::Region face{{{-0.5, -0.2}, {0.5, -0.2}, {0.5, 0.2}, {-0.5, 0.2}}, {}};
+  const Eigen::Isometry3d T_a_b(Eigen::Translation3d(-0.30, 0, 0) * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ()));
+  const Eigen::Isometry3d T_world_member(Eigen::Translation3d(1.0, 2.0, 0.3));
+  const std::vector<Eigen::Isometry3d> s = mission::stances_on(T_world_member, face, T_a_b, {kBodyL, kBodyW}, 0.05, 15 * std::numbers::pi / 180);
+  int along = 0, across = 0;
+  for (const Eigen::Isometry3d& T : s) {
+    const Eigen::Isometry3d T_member_a = T_world_member.inverse() * T;
+    const Eigen::Vector3d x = T_member_a.linear().col(0);
+    along += x.x() > 1 - 1e-9;
+    across += std::abs(x.x()) < 1e-9;
+    for (const Eigen::Isometry3d& foot : {T_member_a, Eigen::Isometry3d(T_member_a * T_a_b)})
+      for (double a : {-0.5, 0.5})
+        for (double b : {-0.5, 0.5}) EXPECT_TRUE(face.contains((foot * Eigen::Vector3d(a * kBodyL, b * kBodyW, 0)).head<2>()));
+  }
+  EXPECT_EQ(along, 33);
+  EXPECT_EQ(across, 0);
+  EXPECT_GT(s.size(), 66u);  // and the other headings that fit (180 deg: 33 more; 15 deg off the axis)
+  EXPECT_THROW(mission::stances_on(T_world_member, face, T_a_b, {kBodyL, kBodyW}, 0.0, 0.1), core::ParameterError);
+}
+
+// A camera 0.5 m over foot A looking straight down, 100 x 100 px with f = 100 px: it sees the
+// plane within 0.25 m of the point under it along x and y, and points within range_m only.
+TEST(Views, SeeableIsWhatSomeStanceSees) {
+  core::CameraIntrinsics K;
+  K.width = K.height = 100;
+  K.fx = K.fy = 100;
+  K.cx = K.cy = 49.5;
+  const Eigen::Isometry3d T_base_camera = core::look_at({0, 0, 0.5}, {0, 0, 0}, Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  const std::vector<Eigen::Vector3d> pts{{0.2, 0, 0}, {0.3, 0, 0}, {1.2, 0, 0}, {0.1, 0.1, 0}};
+  const std::vector<Eigen::Isometry3d> one{Eigen::Isometry3d::Identity()};
+  const std::vector<Eigen::Isometry3d> two{Eigen::Isometry3d::Identity(), Eigen::Isometry3d(Eigen::Translation3d(1.0, 0, 0))};
+  EXPECT_EQ(mission::seeable(pts, {up, up, up, up}, one, K, T_base_camera, 0.6), (std::vector<char>{1, 0, 0, 1}));
+  EXPECT_EQ(mission::seeable(pts, {up, up, up, up}, two, K, T_base_camera, 0.6), (std::vector<char>{1, 0, 1, 1}));
+  // 0.2 m to the side is 0.539 m from the camera: out of a 0.52 m range.
+  EXPECT_EQ(mission::seeable(pts, {up, up, up, up}, one, K, T_base_camera, 0.52), (std::vector<char>{0, 0, 0, 1}));
+  // A face turned away from the camera is not seen from behind.
+  EXPECT_EQ(mission::seeable(pts, {-up, up, up, -up}, two, K, T_base_camera, 0.6), (std::vector<char>{0, 0, 1, 0}));
+  EXPECT_THROW(mission::seeable(pts, {up}, one, K, T_base_camera, 0.6), core::InputError);
+  EXPECT_TRUE(mission::seeable({}, {}, one, K, T_base_camera, 0.6).empty());
+}

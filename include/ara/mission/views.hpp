@@ -15,6 +15,7 @@
 #include "ara/control/mobile.hpp"
 #include "ara/core/camera.hpp"
 #include "ara/core/params.hpp"
+#include "ara/core/polygon.hpp"
 
 namespace ara::mission {
 
@@ -91,5 +92,20 @@ std::vector<control::Pose2> move_frames(const ViewModel& model, const control::P
 /// find that); none when no move that fits shows min_gain * face_samples of them.
 std::optional<ViewMove> next_view(const std::vector<Eigen::Vector3d>& unseen, int face_samples, const control::Pose2& q,
                                   const ViewModel& model, const ViewParams& params);
+
+/// Foot A's world poses on a face (T_world_member: top face z = 0; `face` in member x-y) from which
+/// the robot stands there in its mobile configuration: both feet's bodies (`foot_body`: length,
+/// width; foot B at T_a_b from foot A) inside the face. A grid of step_m over the face's bounds,
+/// every step_rad of heading.
+std::vector<Eigen::Isometry3d> stances_on(const Eigen::Isometry3d& T_world_member, const core::Region& face, const Eigen::Isometry3d& T_a_b,
+                                          const Eigen::Vector2d& foot_body, double step_m, double step_rad);
+
+/// For each of `points` (world, on a face whose outward normal is `normals`' entry): whether the
+/// camera (`camera`, mounted at T_base_camera on foot A, pixels within range_m) sees it, in the
+/// image and from in front of its face, from one of `stances` (foot A's world poses) at least.
+/// Geometry only, nothing occludes: what no stance sees, no mission can map (an upper bound on a
+/// map's coverage). Throws InputError when the two lists differ in length.
+std::vector<char> seeable(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals, const std::vector<Eigen::Isometry3d>& stances,
+                          const core::CameraIntrinsics& camera, const Eigen::Isometry3d& T_base_camera, double range_m);
 
 }  // namespace ara::mission
