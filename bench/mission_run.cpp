@@ -82,6 +82,7 @@ double median(std::vector<double> v) {
 struct MemberScore {
   double coverage = 0;
   std::optional<double> iou;
+  long tp = 0, fp = 0, fn = 0;  // seen cells: rust said and there, said and not there, there and not said
   int frames = 0;
 };
 
@@ -120,6 +121,7 @@ MemberScore score(const world::World& w, const world::Member& m, const mission::
     }
   s.coverage = on_face ? static_cast<double>(seen) / on_face : 0;
   if (m.corrosion && tp + fp + fn > 0) s.iou = static_cast<double>(tp) / (tp + fp + fn);
+  s.tp = tp, s.fp = fp, s.fn = fn;
   return s;
 }
 
@@ -485,7 +487,8 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
                        {"frames", s.frames},
                        {"coverage", s.coverage},
                        {"coverage_ceiling", ceilings[i]},
-                       {"defect_iou", s.iou ? nlohmann::json(*s.iou) : nlohmann::json(nullptr)}});
+                       {"defect_iou", s.iou ? nlohmann::json(*s.iou) : nlohmann::json(nullptr)},
+                       {"defect_cells", {{"true_positive", s.tp}, {"false_positive", s.fp}, {"false_negative", s.fn}}}});
   }
   std::vector<double> loc;
   for (const auto& s : run.samples)
