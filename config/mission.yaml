@@ -65,6 +65,7 @@ mission:  # the autonomous mission (Fig. 1)
       move_overhead_s: 2                  # [s] the time a move costs beyond its motion (settling, the frame at its end)
       budget_s: 300                       # [s] of robot time for one face's moves, the way back included
       home_within_m: 0.3                  # [m] the moves begin and end at the nearest place this far along the lane at most where the robot can turn round and a marker is in view (the marker's fix takes out what the turns' skid moved)
+      return_within_m: 0.05               # [m] the way back drives to where the views began only from farther than this; nearer, it only turns to the heading there (the turns' skid moves the feet by centimetres, and a turn to face a point 2 cm away may leave no room to drive or to turn back)
       max_turn_deg: 360                   # [deg] the moves and the way back turn this much at most in all: each half turn's skid moves the feet by 2-4 cm that nothing measures (one look back and the turn home: 360)
       turn_rate: 0.12                     # [rad/s] a turn in place's mean rate as the robot turns it, for a move's time (the skid: the wheels' commanded 0.6 turn 180 deg in 20-36 s on two_slabs)
     still_updates: false                  # at every stop, once no wheel has moved a tick for 0.2 s, zero-velocity updates of the odometry (the gyro learns its bias: Odometry::still); off by default until measured against the batch (docs/mission.md)

@@ -1217,13 +1217,15 @@ struct Executive::Impl {
   }
   // The way back from q to `home`: turn the midpoint towards home's (`first`), drive `distance`
   // there, turn to home's heading (`last`, from `bearing`); nothing to drive when the midpoints are
-  // within 2 cm (then only `last`, from q's heading).
+  // within views.return_within_m (then only `last`, from q's heading). The turns' skid moves the
+  // midpoint by centimetres: with a 2 cm threshold two_slabs seed 8 turned 116 deg to face a point
+  // 2 cm behind it, found no room to drive or to turn back, and ended stuck facing away from the wall.
   struct WayBack {
     double first = 0.0, distance = 0.0, bearing = 0.0, last = 0.0;
   };
   WayBack way_back(const control::Pose2& q, const control::Pose2& home) const {
     const Eigen::Vector2d d = midpoint(home) - midpoint(q);
-    if (d.norm() < 0.02) return {0.0, 0.0, q.phi, control::wrap_angle(home.phi - q.phi)};
+    if (d.norm() < p.views.return_within_m) return {0.0, 0.0, q.phi, control::wrap_angle(home.phi - q.phi)};
     const double b = std::atan2(d.y(), d.x());
     return {control::wrap_angle(b - q.phi), d.norm(), b, control::wrap_angle(home.phi - b)};
   }
@@ -1248,8 +1250,11 @@ struct Executive::Impl {
       const double along = e.dot(Eigen::Vector2d(std::cos(t.phi), std::sin(t.phi)));
       if (along > 0.01 && !drive_straight(member, along, false, "back to the views' start")) return false;
     }
-    const double a = control::wrap_angle(home.phi - odometry.pose().phi);
-    return std::abs(a) < p.turn_tolerance_rad || turn(member, a, "back to the views' start");
+    // Home's heading the short way round, or the long way where only that fits.
+    double a = control::wrap_angle(home.phi - odometry.pose().phi);
+    if (std::abs(a) < p.turn_tolerance_rad) return true;
+    if (!turn_fits(member, a) && turn_fits(member, a - std::copysign(2 * std::numbers::pi, a))) a -= std::copysign(2 * std::numbers::pi, a);
+    return turn(member, a, "back to the views' start");
   }
   // A marker of the drawing fully in the camera's view (its four corners predicted seen) with foot A at q.
   bool marker_in_view(const ViewModel& m, const control::Pose2& q) const {

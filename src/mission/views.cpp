@@ -21,6 +21,7 @@ void ViewParams::validate() const {
   core::require_positive("mission.views.budget_s", budget_s);
   core::require_positive("mission.views.turn_rate", turn_rate);
   core::require_non_negative("mission.views.home_within_m", home_within_m);
+  core::require_in_range("mission.views.return_within_m", return_within_m, 0.0, 1.0);
   core::require_non_negative("mission.views.max_turn_deg", max_turn_deg);
 }
 

@@ -286,6 +286,30 @@ TEST(Mission, TheViewsShowTheFloorBehindTheStart) {
   EXPECT_GT(member(j, "floor_slab")["coverage"].get<double>(), 0.6);
 }
 
+// The way back from the views to where they began (two_slabs seed 8, views on with the 1 % gain they
+// had by default): a -30 and a +90 deg turn for 1 % more of the floor moved the feet's midpoint
+// 2 cm, and the way back turned 116 deg to face that point, found no room to drive there or to turn
+// back, and the mission ended stuck facing away from the wall. Within views.return_within_m (5 cm)
+// the way back now only turns to home's heading (-60 deg), and the mission completes.
+TEST(Mission, TheViewsWayBackTurnsToTheirStartsHeading) {
+  const inspection::Segmenter model = inspection::Segmenter::load(kSource + "/models/segnet.pt");
+  bench::MissionRunOptions o;
+  o.seed = 8;
+  o.mission.views.enabled = true;
+  o.mission.views.min_gain = 0.01;
+  const nlohmann::json j = bench::run_mission(slabs(), robot(), facts(), &model, o).report;
+  EXPECT_FALSE(j["fell"].get<bool>()) << j["reason"];
+  EXPECT_EQ(j["status"], "completed") << j["reason"];
+  int turns_back = 0;
+  for (const auto& e : j["events"]) {
+    const std::string w = e["what"].get<std::string>();
+    if (!w.starts_with("back to the views' start: turning ")) continue;
+    ++turns_back;
+    EXPECT_LT(std::abs(std::stod(w.substr(std::string("back to the views' start: turning ").size()))), 90.0) << w;
+  }
+  EXPECT_EQ(turns_back, 1);
+}
+
 // A fault the magnet controllers detect (a stuck distance sensor on either foot while driving)
 // holds the robot on its touched magnets at once and ends the mission,
 // naming the fault; it never falls and nothing is released. (A magnet that loses its pull without a

@@ -31,6 +31,7 @@ struct ViewParams {
   double budget_s = 300.0;
   double turn_rate = 0.12;
   double home_within_m = 0.3;
+  double return_within_m = 0.05;
   double max_turn_deg = 360.0;
 
   template <class V>
@@ -45,6 +46,7 @@ struct ViewParams {
     ARA_PARAM(v, move_overhead_s, "s", "the time a move costs beyond its motion (settling, the frame at its end)");
     ARA_PARAM(v, budget_s, "s", "of robot time for one face's moves, the way back included");
     ARA_PARAM(v, home_within_m, "m", "the moves begin and end at the nearest place this far along the lane at most where the robot can turn round and a marker is in view (the marker's fix takes out what the turns' skid moved)");
+    ARA_PARAM(v, return_within_m, "m", "the way back drives to where the views began only from farther than this; nearer, it only turns to the heading there (the turns' skid moves the feet by centimetres, and a turn to face a point 2 cm away may leave no room to drive or to turn back)");
     ARA_PARAM(v, max_turn_deg, "deg", "the moves and the way back turn this much at most in all: each half turn's skid moves the feet by 2-4 cm that nothing measures (one look back and the turn home: 360)");
     ARA_PARAM(v, turn_rate, "rad/s", "a turn in place's mean rate as the robot turns it, for a move's time (the skid: the wheels' commanded 0.6 turn 180 deg in 20-36 s on two_slabs)");
   }
