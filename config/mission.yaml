@@ -59,7 +59,7 @@ mission:  # the autonomous mission (Fig. 1)
       target_seen: 0.97                   # no more moves once the map has seen this fraction of the face
       sample_m: 0.02                      # [m] the face's unseen map cells are sampled on this grid for the prediction
       turn_step_deg: 30                   # [deg] candidate turns are the multiples of this, either way, up to 180
-      min_gain: 0.01                      # a move must be predicted to show at least this fraction of the face
+      min_gain: 0.05                      # a move must be predicted to show at least this fraction of the face (at 1 %, turns of 120-330 deg for 1 % more drifted the estimate: two_slabs seeds 8 and 13)
       max_moves: 12                       # moves at most per face
       image_margin: 0.05                  # of the image's width and height on each side: a sample predicted this near the image's edge does not count as seen
       move_overhead_s: 2                  # [s] the time a move costs beyond its motion (settling, the frame at its end)

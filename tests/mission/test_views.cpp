@@ -121,6 +121,7 @@ TEST(Views, MovesShowWhatTheLaneDidNotSee) {
   const Rect r{1.4, 0.8};
   mission::ViewModel m = model_on(r);
   mission::ViewParams p;
+  p.min_gain = 0.01;  // every move that shows 1 % more (the default, 5 %, stops at 93 % here)
   const double step = p.sample_m;
   std::vector<Eigen::Vector3d> unseen = samples_of(r, step);
   const int samples = static_cast<int>(unseen.size());

@@ -24,7 +24,7 @@ struct ViewParams {
   double target_seen = 0.97;
   double sample_m = 0.02;
   double turn_step_deg = 30.0;
-  double min_gain = 0.01;
+  double min_gain = 0.05;
   int max_moves = 12;
   double image_margin = 0.05;
   double move_overhead_s = 2.0;
@@ -40,7 +40,7 @@ struct ViewParams {
     ARA_PARAM(v, target_seen, "", "no more moves once the map has seen this fraction of the face");
     ARA_PARAM(v, sample_m, "m", "the face's unseen map cells are sampled on this grid for the prediction");
     ARA_PARAM(v, turn_step_deg, "deg", "candidate turns are the multiples of this, either way, up to 180");
-    ARA_PARAM(v, min_gain, "", "a move must be predicted to show at least this fraction of the face");
+    ARA_PARAM(v, min_gain, "", "a move must be predicted to show at least this fraction of the face (at 1 %, turns of 120-330 deg for 1 % more drifted the estimate: two_slabs seeds 8 and 13)");
     ARA_PARAM(v, max_moves, "", "moves at most per face");
     ARA_PARAM(v, image_margin, "", "of the image's width and height on each side: a sample predicted this near the image's edge does not count as seen");
     ARA_PARAM(v, move_overhead_s, "s", "the time a move costs beyond its motion (settling, the frame at its end)");
