@@ -55,7 +55,7 @@ mission:  # the autonomous mission (Fig. 1)
     seat_torque_nm: 1                     # [N m] the swing foot's pitch joint (j6 next to foot B, j1 next to foot A) while its array engages: below the magnets' pull, so the sole seats flat on the steel (the two sensors measure roll, nothing measures pitch)
     survey: true                          # a full turn in place before each jump and on a level last member where the views left the face seen less than views.target_seen: the camera, looking ahead, sees the face all round
     views:  # where to look next on a level face (mission/views.hpp)
-      enabled: false                      # on a level face, before its lane, moves that show the camera what the lane will not (under and behind the start, the sides); off by default: the turns' skid drifts the estimate (docs/mission.md)
+      enabled: true                       # on a level face, before its lane, moves that show the camera what the lane will not (under and behind the start, the sides); on since 2026-12-22: over seeds 1-200 the map's IoU 0.663 -> 0.683, completed 184 -> 183 (docs/mission.md)
       target_seen: 0.97                   # no more moves once the map has seen this fraction of the face
       sample_m: 0.02                      # [m] the face's unseen map cells are sampled on this grid for the prediction
       turn_step_deg: 30                   # [deg] candidate turns are the multiples of this, either way, up to 180

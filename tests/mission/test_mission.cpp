@@ -235,12 +235,16 @@ TEST(Mission, TwoSlabsFloorToWallCompletes) {
   EXPECT_LT(j["localization_error_mm"]["median"].get<double>(), 20.0);
   EXPECT_LT(j["localization_error_mm"]["max"].get<double>(), 40.0);
   EXPECT_GE(j["marker_fixes"].get<int>(), 1);
-  // The survey turned a full turn in place before the jump: the camera saw the floor behind the
-  // start, which the lane (looking ahead) cannot (without it: 33 %).
-  int turns = 0;
-  for (const auto& e : j["events"]) turns += e["what"].get<std::string>().find("survey: turned 35") != std::string::npos;
-  EXPECT_EQ(turns, 1);
-  EXPECT_GT(member(j, "floor_slab")["coverage"].get<double>(), 0.45);
+  // The views drove on 0.52 m and turned round to look back at the floor under and behind the start,
+  // which the lane (looking ahead) cannot see (without the views and the survey: 33 %; with the
+  // survey alone 53 %); after them the survey before the jump finds no room to turn.
+  int look_back = 0;
+  for (const auto& e : j["events"]) {
+    const std::string w = e["what"].get<std::string>();
+    look_back += w.starts_with("view: turned 17") || w.starts_with("view: turned -17") || w.starts_with("survey: turned 35");
+  }
+  EXPECT_GE(look_back, 1);
+  EXPECT_GT(member(j, "floor_slab")["coverage"].get<double>(), 0.6);
   // What any stance could show the camera (mission::seeable): on the 1.2 m floor not a patch of
   // about 0.2 x 0.3 m in its middle, which the camera sees neither looking ahead from behind nor
   // looking back from ahead of it (the 0.49 m long pair does not fit there); 0.875 on a 5 cm grid
@@ -257,7 +261,7 @@ TEST(Mission, TwoSlabsFloorToWallCompletes) {
   EXPECT_GT(member(j, "floor_slab")["defect_iou"].get<double>(), 0.35);
 }
 
-// The views (off by default, docs/mission.md) on two_slabs, whose marker is in view from the start:
+// The views (on by default since 2026-12-22, docs/mission.md) with still_updates on two_slabs, whose marker is in view from the start:
 // before the lane the robot drives on, turns round and looks back at the floor under and behind its
 // start, and comes back; the floor is then seen more than the lane and the survey see it (0.52
 // without the views, 0.65 with them, seed 1; 0.68 with them, seed 3) and the mission still completes

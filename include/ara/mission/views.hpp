@@ -20,7 +20,7 @@
 namespace ara::mission {
 
 struct ViewParams {
-  bool enabled = false;
+  bool enabled = true;
   double target_seen = 0.97;
   double sample_m = 0.02;
   double turn_step_deg = 30.0;
@@ -36,7 +36,7 @@ struct ViewParams {
 
   template <class V>
   void visit(V& v) {
-    ARA_PARAM(v, enabled, "", "on a level face, before its lane, moves that show the camera what the lane will not (under and behind the start, the sides); off by default: the turns' skid drifts the estimate (docs/mission.md)");
+    ARA_PARAM(v, enabled, "", "on a level face, before its lane, moves that show the camera what the lane will not (under and behind the start, the sides); on since 2026-12-22: over seeds 1-200 the map's IoU 0.663 -> 0.683, completed 184 -> 183 (docs/mission.md)");
     ARA_PARAM(v, target_seen, "", "no more moves once the map has seen this fraction of the face");
     ARA_PARAM(v, sample_m, "m", "the face's unseen map cells are sampled on this grid for the prediction");
     ARA_PARAM(v, turn_step_deg, "deg", "candidate turns are the multiples of this, either way, up to 180");
