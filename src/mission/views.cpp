@@ -170,8 +170,9 @@ std::vector<char> seeable(const std::vector<Eigen::Vector3d>& points, const std:
   std::size_t left = points.size();
   for (const Eigen::Isometry3d& T_world_a : stances) {
     if (left == 0) break;
-    const Frame f{(T_world_a * T_base_camera).inverse()};
-    const Eigen::Vector3d eye = (T_world_a * T_base_camera).translation();
+    const Eigen::Isometry3d T_world_camera = T_world_a * T_base_camera;
+    const Frame f{T_world_camera.inverse()};
+    const Eigen::Vector3d eye = T_world_camera.translation();
     for (std::size_t i = 0; i < points.size(); ++i)
       if (!seen[i] && (points[i] - eye).squaredNorm() <= range_m * range_m && normals[i].dot(eye - points[i]) > 0 && in_view(m, whole, f, points[i]))
         seen[i] = 1, --left;
