@@ -37,7 +37,8 @@ control:  # magnet arrays, wheels, tracking, coverage (Sec. III-B, III-C)
     out_of_range_samples: 3               # consecutive invalid readings: sensor_out_of_range
     stuck_samples: 20                     # identical readings in a row: sensor_stuck (the noise makes a live sensor change)
     disagree_tolerance_m: 0.0003          # [m] |left - right| beyond this ...
-    disagree_samples: 3                   # ... this many samples in a row: sensor_disagree
+    disagree_samples: 3                   # ... this many samples in a row: sensor_disagree (descending, pressing, touched: the motors held meanwhile)
+    disagree_hover_samples: 250           # ... or, hovering (the untouched gap, or lifting or lowering to it), this many while the levelling acts: the foot rocks on its wheels as it turns, and a disagreement the levelling removes is that, not a fault
     stall_pwm: 180                        # [PWM counts] a command at least this large ...
     stall_samples: 20                     # ... for this many samples (<= 100) ...
     stall_motion_m: 6e-05                 # [m] ... that moved the gap (mean of 8 readings) less than this: motor_stalled

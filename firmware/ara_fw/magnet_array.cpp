@@ -148,9 +148,15 @@ bool MagnetArray::plausible(const int16_t raw[2]) {
     s.filtered_q8 = have_filter_ ? s.filtered_q8 + asr(p_.filter_alpha_q8 * (raw_q8 - s.filtered_q8), 8) : raw_q8;
   }
   have_filter_ = true;
+  // Hovering (track), the levelling keeps acting: a foot rocking on its wheels is not a fault unless
+  // the disagreement outlasts disagree_hover_samples; on steel, the motors hold while it lasts.
   if (abs16(static_cast<int32_t>(raw[0]) - raw[1]) > p_.disagree_tolerance_um) {
-    if (++disagree_count_ >= p_.disagree_samples) latch(ArrayFault::sensor_disagree, FaultSide::both);
-    return false;
+    const bool hovering = phase_ == Phase::track;
+    if (++disagree_count_ >= (hovering ? p_.disagree_hover_samples : p_.disagree_samples)) {
+      latch(ArrayFault::sensor_disagree, FaultSide::both);
+      return false;
+    }
+    return hovering;
   }
   disagree_count_ = 0;
   return true;

@@ -43,6 +43,7 @@ struct MagnetArrayParams {
   int16_t stuck_samples = 20;
   int16_t disagree_tolerance_um = 300;
   int16_t disagree_samples = 3;
+  int16_t disagree_hover_samples = 250;
   int16_t stall_pwm = 180;
   int16_t stall_samples = 20;  // <= kMaxStallSamples
   int16_t stall_motion_um = 60;

@@ -107,6 +107,7 @@ void MagnetControlParams::validate() const {
   require_count("magnet_control.stuck_samples", stuck_samples, 2, 1000000);
   core::require_positive("magnet_control.disagree_tolerance_m", disagree_tolerance_m);
   require_count("magnet_control.disagree_samples", disagree_samples, 1, 1000000);
+  require_count("magnet_control.disagree_hover_samples", disagree_hover_samples, 1, 1000000);
   core::require_positive("magnet_control.stall_pwm", stall_pwm);
   core::require_in_range("magnet_control.stall_pwm", stall_pwm, 0.0, pwm_limit);
   require_count("magnet_control.stall_samples", stall_samples, 1, MagnetArrayController::kMaxStallSamples);
@@ -213,7 +214,7 @@ void MagnetArrayController::latch(MagnetFault fault, MagnetFaultSide side, doubl
     case MagnetFault::sensor_disagree:
       std::snprintf(reason_.data(), reason_.size(),
                     "distance sensors disagree: left - right = %.3f mm, beyond %.2f mm for %d samples", mm,
-                    p_.disagree_tolerance_m * kMm, p_.disagree_samples);
+                    p_.disagree_tolerance_m * kMm, disagree_count_);
       break;
     case MagnetFault::motor_stalled:
       std::snprintf(reason_.data(), reason_.size(),
@@ -270,13 +271,20 @@ bool MagnetArrayController::plausible(const double raw[2]) {
   }
   have_filter_ = true;
 
-  // Disagreement: a level array cannot produce it; hold while it lasts, a fault once it persists.
+  // Disagreement. Hovering (the track phase), the foot rocks on its wheels when it turns and stops,
+  // faster than the screws follow: the levelling keeps acting, and only a disagreement it does not
+  // remove within disagree_hover_samples is a fault (a sensor's bias that it levels out is found at
+  // the next touch-down: as a disagreement, or as a reading below the steel). Descending, pressing
+  // or touched, a level array on steel cannot produce one: hold while it lasts, a fault once it
+  // persists.
   const double difference = raw[0] - raw[1];
   if (std::abs(difference) > p_.disagree_tolerance_m) {
-    if (++disagree_count_ >= p_.disagree_samples) {
+    const bool hovering = phase_ == Phase::track;
+    if (++disagree_count_ >= (hovering ? p_.disagree_hover_samples : p_.disagree_samples)) {
       latch(MagnetFault::sensor_disagree, MagnetFaultSide::both, difference);
+      return false;
     }
-    return false;
+    return hovering;
   }
   disagree_count_ = 0;
   return true;

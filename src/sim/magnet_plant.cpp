@@ -266,7 +266,8 @@ FaultRunResult simulate_fault(MagnetFault fault, std::uint64_t seed, const Magne
   r.injected = fault;
   r.injected_side = (seed & 1U) ? MagnetSide::right : MagnetSide::left;
   const bool stall = fault == MagnetFault::motor_stalled;
-  const double t_inject = stall ? 0.06 + 0.02 * unit(rng) : 0.2 + 0.01 * unit(rng);
+  const bool touch_down = fault == MagnetFault::sensor_disagree;
+  const double t_inject = stall ? 0.06 + 0.02 * unit(rng) : touch_down ? 0.02 + 0.01 * unit(rng) : 0.2 + 0.01 * unit(rng);
   const double bias = (unit(rng) < 0.5 ? -0.5e-3 : 0.5e-3);
   const MagnetMode from = stall ? MagnetMode::touched : MagnetMode::untouched;
   const double start_gap = from == MagnetMode::untouched ? control_params.untouched_gap_m : 0.0;
@@ -274,7 +275,7 @@ FaultRunResult simulate_fault(MagnetFault fault, std::uint64_t seed, const Magne
   MagnetArrayController controller(control_params);
   MagnetArrayPlant plant(plant_params, seed, start_gap, start_gap);
   controller.reset(from);
-  controller.set_target(MagnetMode::untouched);
+  controller.set_target(touch_down ? MagnetMode::touched : MagnetMode::untouched);
   const double dt = control_params.period_s;
   const auto steps = static_cast<std::size_t>(std::llround((t_inject + 0.3) / dt));
   r.samples.reserve(steps);

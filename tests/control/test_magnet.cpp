@@ -547,6 +547,48 @@ TEST(MagnetFaults, NoStallFromReadingsOfAnEarlierPhase) {
   }
 }
 
+// Hovering, the foot rocks on its wheels as the robot turns in place: in generated mission seed
+// 159 one side of foot B's sole rose 0.34 mm off the steel and came down within 5 ms, faster than
+// the screws follow, and the disagreement check held the robot (`sensor_disagree`, 3 samples).
+// That is no fault: hovering, the levelling keeps acting, and a disagreement is a fault only once
+// it outlasts disagree_hover_samples. A rocking that the levelling chases at full drive without
+// moving the readings is still one (the stall check): in a survey turn it comes before a foot tips
+// (generated seed 89 fell where it was not caught).
+TEST(MagnetFaults, HoveringRidesOutARockingFootButNotASustainedOne) {
+  for (std::uint64_t seed : kSeeds) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    Rig rig(MagnetPlantParams{}, MagnetControlParams{}, seed, MagnetMode::untouched);
+    for (int k = 0; k < 300; ++k) rig.step();
+    ASSERT_EQ(rig.controller.status(), MagnetStatus::untouched);
+    // Seed 159's rock, ten times, 0.2 s apart.
+    for (int n = 0; n < 10; ++n) {
+      rig.plant.set_steel_distance(MagnetSide::left, 0.34e-3);
+      for (int k = 0; k < 5; ++k) rig.step();
+      rig.plant.set_steel_distance(MagnetSide::left, 0.0);
+      for (int k = 0; k < 200; ++k) rig.step();
+    }
+    EXPECT_EQ(rig.controller.fault(), MagnetFault::none) << rig.controller.reason();
+    EXPECT_EQ(rig.controller.status(), MagnetStatus::untouched) << rig.controller.reason();
+    // A sustained rocking, 0.45 mm up for 40 ms and down for 40 ms.
+    for (int k = 0; k < 2000 && rig.controller.status() != MagnetStatus::fault; ++k) {
+      rig.plant.set_steel_distance(MagnetSide::left, (k / 40) % 2 ? 0.0 : 0.45e-3);
+      rig.step();
+    }
+    EXPECT_EQ(rig.controller.fault(), MagnetFault::motor_stalled) << rig.controller.reason();
+    // A sensor's bias of 0.5 mm, either way, while hovering: no longer a disagreement at once, but
+    // the levelling's full drive does not move the readings as fast as the stall check wants.
+    for (const double bias : {0.5e-3, -0.5e-3}) {
+      Rig b(MagnetPlantParams{}, MagnetControlParams{}, seed, MagnetMode::untouched);
+      for (int k = 0; k < 300; ++k) b.step();
+      b.plant.set_sensor_fault(MagnetSide::right, MagnetSensorFault::bias, bias);
+      int k = 0;
+      for (; k < 200 && b.controller.status() != MagnetStatus::fault; ++k) b.step();
+      EXPECT_EQ(b.controller.status(), MagnetStatus::fault) << bias;
+      EXPECT_LE(k, 50) << bias << ": " << b.controller.reason();
+    }
+  }
+}
+
 TEST(MagnetFaults, InvalidReadingHoldsAtOnceAndLatchesWhenItPersists) {
   MagnetArrayController c;
   c.reset(MagnetMode::touched);

@@ -90,6 +90,7 @@ TEST(FirmwareMagnet, DefaultsAreTheHostControllersConfiguration) {
   EXPECT_EQ(f.stuck_samples, h.stuck_samples);
   EXPECT_EQ(f.disagree_tolerance_um, um(h.disagree_tolerance_m));
   EXPECT_EQ(f.disagree_samples, h.disagree_samples);
+  EXPECT_EQ(f.disagree_hover_samples, h.disagree_hover_samples);
   EXPECT_EQ(f.stall_pwm, h.stall_pwm);
   EXPECT_EQ(f.stall_samples, h.stall_samples);
   EXPECT_EQ(f.stall_motion_um, um(h.stall_motion_m));
@@ -195,6 +196,9 @@ struct FaultCase {
 
 class FirmwareMagnetFaults : public ::testing::TestWithParam<FaultCase> {};
 
+// As the host controller's MagnetFaults.EachFaultIsFoundWithin50msAndTheArrayHeld: a stuck or
+// out-of-range sensor while hovering, a bias while touching down (hovering, the levelling removes
+// it like a rocking foot's tilt), a stall while lifting; the stall within 100 ms, the rest within 50.
 TEST_P(FirmwareMagnetFaults, DetectedWithin50msAndHeld) {
   const FaultCase c = GetParam();
   MagnetLoop loop(c.stall ? 0.0 : 1.0e-3, c.stall ? WireMode::touched : WireMode::untouched);
@@ -203,6 +207,10 @@ TEST_P(FirmwareMagnetFaults, DetectedWithin50msAndHeld) {
   if (c.stall) {
     loop.plant.set_motor_stalled(control::MagnetSide::left, true);
     loop.array.set_target(WireMode::untouched);
+  } else if (c.sensor == sim::MagnetSensorFault::bias) {
+    loop.array.set_target(WireMode::touched);
+    for (int k = 0; k < 20; ++k) loop.step();
+    loop.plant.set_sensor_fault(control::MagnetSide::right, c.sensor, 0.5e-3);
   } else {
     loop.plant.set_sensor_fault(control::MagnetSide::right, c.sensor, 0.5e-3);
   }

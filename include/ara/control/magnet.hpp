@@ -64,6 +64,7 @@ struct MagnetControlParams {
   int stuck_samples = 20;
   double disagree_tolerance_m = 0.3e-3;
   int disagree_samples = 3;
+  int disagree_hover_samples = 250;
   double stall_pwm = 180.0;
   int stall_samples = 20;
   double stall_motion_m = 0.06e-3;
@@ -91,7 +92,8 @@ struct MagnetControlParams {
     ARA_PARAM(v, out_of_range_samples, "", "consecutive invalid readings: sensor_out_of_range");
     ARA_PARAM(v, stuck_samples, "", "identical readings in a row: sensor_stuck (the noise makes a live sensor change)");
     ARA_PARAM(v, disagree_tolerance_m, "m", "|left - right| beyond this ...");
-    ARA_PARAM(v, disagree_samples, "", "... this many samples in a row: sensor_disagree");
+    ARA_PARAM(v, disagree_samples, "", "... this many samples in a row: sensor_disagree (descending, pressing, touched: the motors held meanwhile)");
+    ARA_PARAM(v, disagree_hover_samples, "", "... or, hovering (the untouched gap, or lifting or lowering to it), this many while the levelling acts: the foot rocks on its wheels as it turns, and a disagreement the levelling removes is that, not a fault");
     ARA_PARAM(v, stall_pwm, "PWM counts", "a command at least this large ...");
     ARA_PARAM(v, stall_samples, "", "... for this many samples (<= 100) ...");
     ARA_PARAM(v, stall_motion_m, "m", "... that moved the gap (mean of 8 readings) less than this: motor_stalled");
