@@ -32,12 +32,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Eigen::AlignedBox2d bounds(const core::Region& r) {
-  Eigen::AlignedBox2d b;
-  for (const auto& v : r.outline) b.extend(v);
-  return b;
-}
-
 // Where foot A starts: on the world file's first level member, along its long axis, foot B's rear 2 cm in
 // from the edge behind; or at the given x, y, yaw on the level member under it.
 Eigen::Isometry3d start_pose(const world::World& w, const core::RobotFacts& facts, const MissionRunOptions& o) {
@@ -56,7 +50,7 @@ Eigen::Isometry3d start_pose(const world::World& w, const core::RobotFacts& fact
   for (const auto& m : w.members)
     if (m.pose.linear().col(2).z() > 0.95 && !best) best = &m;
   if (!best) throw core::InputError("mission: the world has no level member to start on");
-  const Eigen::AlignedBox2d b = bounds(best->face);
+  const Eigen::AlignedBox2d b = best->face.bounds();
   const int axis = b.sizes().x() >= b.sizes().y() ? 0 : 1;
   Eigen::Vector2d uv = b.center();
   uv[axis] = b.min()[axis] - jp.mobile.translation().x() + facts.footprint_length / 2 + 0.02;
@@ -103,7 +97,7 @@ MemberScore score(const world::World& w, const world::Member& m, const mission::
   const inspection::SurfaceGrid& g = mi->map->grid();
   const std::vector<std::int8_t> cells = mi->map->cells();
   const Eigen::Isometry3d T_drawn_built = g.T_world_surface.inverse() * m.pose;
-  const Eigen::AlignedBox2d b = bounds(m.face);
+  const Eigen::AlignedBox2d b = m.face.bounds();
   long on_face = 0, seen = 0, tp = 0, fp = 0, fn = 0;
   for (double y = b.min().y() + cell / 2; y < b.max().y(); y += cell)
     for (double x = b.min().x() + cell / 2; x < b.max().x(); x += cell) {
@@ -142,7 +136,7 @@ std::vector<double> coverage_ceilings(const world::World& w, const mission::Draw
   std::vector<double> out;
   for (const world::Member& m : w.members) {
     const core::RegionRaster raster(m.face, world::kFaceTexel);
-    const Eigen::AlignedBox2d b = bounds(m.face);
+    const Eigen::AlignedBox2d b = m.face.bounds();
     std::vector<Eigen::Vector3d> points, normals;
     for (double y = b.min().y() + step / 2; y < b.max().y(); y += step)
       for (double x = b.min().x() + step / 2; x < b.max().x(); x += step)
@@ -220,7 +214,7 @@ cv::Mat draw_members(const Canvas& cv_, const world::World& w, const mission::Mi
           cv::rectangle(img, q - cv::Point(rad, rad), q + cv::Point(rad, rad), v ? cv::Scalar(40, 60, 190) : cv::Scalar(200, 215, 200), cv::FILLED);
         }
     }
-    cv::putText(img, m.name, cv_.px(m.pose * Eigen::Vector3d(bounds(m.face).center().x(), bounds(m.face).center().y(), 0)),
+    cv::putText(img, m.name, cv_.px(m.pose * Eigen::Vector3d(m.face.bounds().center().x(), m.face.bounds().center().y(), 0)),
                 cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
   }
   return img;

@@ -495,6 +495,12 @@ bool overlaps(const Polygon2& a, const Polygon2& b) {
   return contains_unchecked(b, a.front()) || contains_unchecked(a, b.front());
 }
 
+Eigen::AlignedBox2d Region::bounds() const {
+  Eigen::AlignedBox2d box;
+  for (const Eigen::Vector2d& v : outline) box.extend(v);
+  return box;
+}
+
 double Region::area() const {
   double total = core::area(outline);
   for (const Polygon2& hole : holes) total -= core::area(hole);

@@ -30,8 +30,7 @@ std::vector<Eigen::Vector3d> rim(const DrawnMember& m, double step) {
 }
 
 bool fits_footprint(const core::Region& face, double half_width) {
-  Eigen::AlignedBox2d box;
-  for (const auto& v : face.outline) box.extend(v);
+  const Eigen::AlignedBox2d box = face.bounds();
   const double step = 0.01;
   for (double x = box.min().x(); x <= box.max().x(); x += step)
     for (double y = box.min().y(); y <= box.max().y(); y += step) {
@@ -55,8 +54,7 @@ bool in_front(const DrawnMember& m, const Eigen::Vector3d& p, double tol) { retu
 
 // The centre of a member's face (of its outline's bounding box), in the world.
 Eigen::Vector3d centre(const DrawnMember& m) {
-  Eigen::AlignedBox2d box;
-  for (const auto& v : m.face.outline) box.extend(v);
+  const Eigen::AlignedBox2d box = m.face.bounds();
   return m.T_world_member * Eigen::Vector3d(box.center().x(), box.center().y(), 0.0);
 }
 

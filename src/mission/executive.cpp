@@ -487,8 +487,7 @@ struct Executive::Impl {
       MemberInspection& mi = report().members[m];
       if (!mi.map) {
         const DrawnMember& dm = ex.drawing_.members[m];
-        Eigen::AlignedBox2d box;
-        for (const auto& q : dm.face.outline) box.extend(q);
+        const Eigen::AlignedBox2d box = dm.face.bounds();
         inspection::SurfaceGrid g;
         g.T_world_surface = dm.T_world_member;
         g.cell = p.map_cell_m;
@@ -747,8 +746,7 @@ struct Executive::Impl {
       // The drawn member moved onto the perceived plane, then a grid of placements over its face.
       const DrawnMember& dm = ex.drawing_.members[target];
       const Eigen::Isometry3d T_reg = onto_plane(dm.T_world_member, plane->translation(), plane->linear().col(2)) * dm.T_world_member;
-      Eigen::AlignedBox2d box;
-      for (const auto& v : dm.face.outline) box.extend(v);
+      const Eigen::AlignedBox2d box = dm.face.bounds();
       for (double u = box.min().x(); u <= box.max().x(); u += p.candidate_step_m)
         for (double v = box.min().y(); v <= box.max().y(); v += p.candidate_step_m)
           for (int k = 0; k < 4; ++k)
@@ -1198,8 +1196,7 @@ struct Executive::Impl {
     const MemberInspection& mi = ex.report_.members[member];
     std::vector<Eigen::Vector3d> unseen;
     samples = 0;
-    Eigen::AlignedBox2d box;
-    for (const auto& q : dm.face.outline) box.extend(q);
+    const Eigen::AlignedBox2d box = dm.face.bounds();
     const std::vector<std::int8_t> cells = mi.map ? mi.map->cells() : std::vector<std::int8_t>{};
     for (double y = box.min().y() + 0.5 * p.views.sample_m; y < box.max().y(); y += p.views.sample_m)
       for (double x = box.min().x() + 0.5 * p.views.sample_m; x < box.max().x(); x += p.views.sample_m) {

@@ -128,8 +128,7 @@ std::vector<Eigen::Isometry3d> stances_on(const Eigen::Isometry3d& T_world_membe
   core::require_positive("stances_on: step_rad", step_rad);
   core::require_positive("stances_on: foot_body length", foot_body.x());
   core::require_positive("stances_on: foot_body width", foot_body.y());
-  Eigen::AlignedBox2d box;
-  for (const auto& v : face.outline) box.extend(v);
+  const Eigen::AlignedBox2d box = face.bounds();
   std::vector<Eigen::Isometry3d> out;
   if (box.isEmpty()) return out;
   const Eigen::Vector2d half = 0.5 * foot_body;

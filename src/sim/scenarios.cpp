@@ -45,12 +45,6 @@ const world::Member& largest(const world::World& w, bool vertical) {
   return *best;
 }
 
-Eigen::AlignedBox2d bounds(const world::Member& m) {
-  Eigen::AlignedBox2d b;
-  for (const auto& v : m.face.outline) b.extend(v);
-  return b;
-}
-
 double angle_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return Eigen::AngleAxisd(a.transpose() * b).angle() * 180.0 / std::numbers::pi;
 }
@@ -242,7 +236,7 @@ ScenarioResult run_scenario(const world::World& world, const kinematics::RobotMo
 
   if (o.scenario == Scenario::park_wall || o.scenario == Scenario::cantilever) {
     const world::Member& wall = largest(world, true);
-    const Eigen::Vector2d centre = bounds(wall).center();
+    const Eigen::Vector2d centre = wall.face.bounds().center();
     const Eigen::Vector3d down(0, 0, -1);  // foot A's x: foot B (behind it) is above
     const bool park = o.scenario == Scenario::park_wall;
     InitialPose start;
@@ -283,7 +277,7 @@ ScenarioResult run_scenario(const world::World& world, const kinematics::RobotMo
 
   if (o.scenario == Scenario::drive) {
     const world::Member& floor = largest(world, false);
-    const Eigen::AlignedBox2d b = bounds(floor);
+    const Eigen::AlignedBox2d b = floor.face.bounds();
     const bool along_x = b.sizes().x() >= b.sizes().y();
     const int axis = along_x ? 0 : 1;
     const double behind = -jp.mobile.translation().x() + facts.footprint_length / 2 + 0.02;  // foot B's rear edge behind foot A

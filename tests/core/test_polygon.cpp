@@ -134,6 +134,19 @@ TEST(PolygonArea, BadInputThrows) {
 
 std::string error_of(const Polygon2& poly) { return simplicity_error(poly).value_or(""); }
 
+// The outline's bounding box: an L-shaped outline with a hole (the hole does not matter), and none
+// for an empty outline.
+TEST(RegionBounds, TheOutlinesBoxAndEmptyWithoutOne) {
+  ara::core::Region r;
+  r.outline = {{0.0, 0.0}, {2.0, 0.0}, {2.0, 1.0}, {1.0, 1.0}, {1.0, 3.0}, {0.0, 3.0}};
+  r.holes = {{{0.2, 0.2}, {0.4, 0.2}, {0.4, 0.4}, {0.2, 0.4}}};
+  const Eigen::AlignedBox2d b = r.bounds();
+  EXPECT_TRUE(b.min().isApprox(Eigen::Vector2d(0.0, 0.0)));
+  EXPECT_TRUE(b.max().isApprox(Eigen::Vector2d(2.0, 3.0)));
+  r.outline.clear();
+  EXPECT_TRUE(r.bounds().isEmpty());
+}
+
 TEST(PolygonSimplicity, ValidShapesReportNone) {
   EXPECT_EQ(simplicity_error(rect(0, 0, 1, 1)), std::nullopt);
   EXPECT_EQ(simplicity_error(reversed(rect(0, 0, 1, 1))), std::nullopt);

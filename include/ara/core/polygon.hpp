@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace ara::core {
 
@@ -38,6 +39,8 @@ struct Region {
 
   /// Area of the outline minus the holes (m^2).
   double area() const;
+  /// The outline's bounding box (m); empty when the outline has no vertices.
+  Eigen::AlignedBox2d bounds() const;
   /// True when `p` (m) is inside the outline and not inside any hole.
   bool contains(const Eigen::Vector2d& p) const;
   /// Distance (m, >= 0) from `p` to the nearest outline or hole edge.
