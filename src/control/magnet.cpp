@@ -273,10 +273,10 @@ bool MagnetArrayController::plausible(const double raw[2]) {
 
   // Disagreement. Hovering (the track phase), the foot rocks on its wheels when it turns and stops,
   // faster than the screws follow: the levelling keeps acting, and only a disagreement it does not
-  // remove within disagree_hover_samples is a fault (a sensor's bias that it levels out is found at
-  // the next touch-down: as a disagreement, or as a reading below the steel). Descending, pressing
-  // or touched, a level array on steel cannot produce one: hold while it lasts, a fault once it
-  // persists.
+  // remove within disagree_hover_samples is a fault (a sudden bias of a sensor makes the levelling
+  // drive hard without moving the readings, which the stall check finds; the touch-down's strict
+  // rule is the next check). Descending, pressing or touched, a level array on steel cannot produce
+  // one: hold while it lasts, a fault once it persists.
   const double difference = raw[0] - raw[1];
   if (std::abs(difference) > p_.disagree_tolerance_m) {
     const bool hovering = phase_ == Phase::track;

@@ -183,8 +183,8 @@ struct FaultRunResult {
 
 /// Injects `fault` on the side picked by the seed, at a seeded time: a stuck or out-of-range
 /// sensor while holding untouched at 0.2-0.21 s; a bias of +-0.5 mm (disagree) while touching
-/// down from untouched, at 0.02-0.03 s (hovering, the levelling removes a bias like a rocking
-/// foot's tilt: the check that finds it is the one on steel); the motor stall during the lift from
+/// down from untouched, at 0.02-0.03 s (where a disagreement is a fault at once; hovering, it is
+/// ridden out like a rocking foot's tilt); the motor stall during the lift from
 /// touched to untouched at 0.06-0.08 s. Runs 0.3 s past the fault.
 /// `none` runs the untouched hold without a fault (for false alarms).
 FaultRunResult simulate_fault(control::MagnetFault fault, std::uint64_t seed, const MagnetPlantParams& plant = {},
