@@ -98,7 +98,7 @@ nlohmann::json evaluate_localization(const LocalizationEvalOptions& o) {
 
     const Eigen::Isometry3d T_world_base = base_under(T_world_camera);
     const Eigen::Isometry3d T_base_camera = T_world_base.inverse() * T_world_camera;
-    const localization::Localization loc = localization::localize(frame.rgb, K, map, T_base_camera);
+    const localization::Localization loc = localization::localize(frame.rgb, K, map, T_base_camera, o.localizer);
     Stats& s = is_cut ? cut : is_occ ? occluded : by_distance[std::upper_bound(std::begin(bins), std::end(bins), d) - std::begin(bins) - 1];
     ++s.views;
     if (loc.status != localization::LocalizationStatus::ok) continue;

@@ -4,11 +4,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ara/localization/marker_localizer.hpp"
+
 namespace ara::bench {
 
 struct LocalizationEvalOptions {
   int views = 300;         // clean views (plus a third as many cut off and occluded each)
   std::uint64_t seed = 1;
+  localization::LocalizerParams localizer;  // the configuration's (`--config`)
 };
 
 /// Views of a marker on a floor plate from 0.3-1.0 m, tilts up to 60 deg, image noise and blur;

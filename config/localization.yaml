@@ -7,5 +7,6 @@ localization:  # ArUco markers
   prior_tolerance_deg: 25                 # [deg] the chosen pose's normal must be within this of the expected one
   max_base_height: 0.03                   # [m] the base lies on the marker's surface; farther off, the pose is wrong
   min_marker_distance_rate: 0.01          # OpenCV's minMarkerDistanceRate: candidates whose corners are closer than this times the perimeter are one; OpenCV's 0.05 merges a printed marker's black square with its white margin's outline when the margin is under about 1/20 of the side (5 mm of 80), keeps the margin's and finds no marker
-  corner_window_px: 2                     # [px] half-size of the sub-pixel corner refinement's window (OpenCV's 5 reaches a printed marker's white margin's outer edge, 5 mm = 6 px at 0.5 m, and pulls the corners)
+  corner_window_px: 3                     # [px] OpenCV's cornerRefinementWinSize, the half-size of the sub-pixel corner refinement's window (OpenCV's default is 5)
+  duplicate_corner_px: 2                  # [px] the same id detected twice with every corner within this is one detection (found at two threshold windows); overlapping outlines farther apart are judged by their poses, outlines apart are both rejected
   on_marker_surface: true                 # the base is put on the marker's surface (its z the surface's normal, its origin on the plane): only x, y and the heading come from the image

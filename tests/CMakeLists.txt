@@ -14,7 +14,7 @@ ara_test(perception SOURCES perception/test_paper_area.cpp perception/test_pipel
   perception/test_real_frames.cpp
   DEPS ara::bench ara::world)
 ara_test(kinematics SOURCES kinematics/test_kinematics.cpp)
-ara_test(localization SOURCES localization/test_localization.cpp localization/test_edge_matcher.cpp DEPS ara::bench ara::control ara::perception ara::world opencv_aruco opencv_calib3d opencv_imgproc opencv_core fmt::fmt)
+ara_test(localization SOURCES localization/test_localization.cpp localization/test_edge_matcher.cpp localization/test_real_photos.cpp DEPS ara::bench ara::control ara::perception ara::world opencv_aruco opencv_calib3d opencv_imgproc opencv_core fmt::fmt)
 target_include_directories(test_localization SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 ara_test(control SOURCES control/test_pid.cpp control/test_mobile.cpp control/test_magnet.cpp DEPS ara::sim)
 ara_test(planning SOURCES planning/test_jump_sequence.cpp planning/test_collision.cpp planning/test_jump_planner.cpp planning/test_landing.cpp planning/test_jump_executor.cpp DEPS ara::world ara::bench ara::sim)

@@ -78,7 +78,9 @@ void add_localize_verb(CLI::App& app, Output& out, std::function<void()>& run) {
   el->add_option("--seed", e->seed, "view seed")->capture_default_str();
   el->callback([e, &out, &run] {
     run = [e, &out] {
-      const nlohmann::json r = bench::evaluate_localization(*e);
+      bench::LocalizationEvalOptions options = *e;
+      options.localizer = config().localization;
+      const nlohmann::json r = bench::evaluate_localization(options);
       std::string human = fmt::format("localization, seed {}:\n", e->seed);
       for (const auto& b : r["distance_bins"])
         human += fmt::format("  {:.2f}-{:.2f} m: {}/{} poses, position median {:.2f} mm p95 {:.2f} mm, yaw median {:.3f} deg p95 {:.3f} deg\n",

@@ -40,6 +40,7 @@ void LocalizerParams::validate() const {
   core::require_positive("localizer.max_base_height", max_base_height);
   core::require_in_range("localizer.min_marker_distance_rate", min_marker_distance_rate, 0.0, 1.0);
   core::require_in_range("localizer.corner_window_px", corner_window_px, 1, 50);
+  core::require_non_negative("localizer.duplicate_corner_px", duplicate_corner_px);
 }
 
 MarkerMap parse_marker_map(const std::string& yaml, const std::string& source) {
@@ -91,6 +92,31 @@ double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / std::numbers::pi;
 }
 
+// For each detection: "" to go on with it, "same" to skip it (every corner within `same_px` of an
+// earlier detection of the same id), else why it is rejected (the same id at two places: neither
+// outline's centre inside the other). Overlapping outlines of one id all go on: the poses judge them.
+std::vector<std::string> duplicate_detections(const std::vector<int>& ids, const std::vector<std::vector<cv::Point2f>>& corners,
+                                              double same_px) {
+  std::vector<std::string> out(ids.size());
+  auto centre_inside = [&](std::size_t a, std::size_t b) {
+    const cv::Point2f centre = (corners[a][0] + corners[a][1] + corners[a][2] + corners[a][3]) / 4;
+    return cv::pointPolygonTest(corners[b], centre, false) >= 0;
+  };
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      if (ids[j] != ids[i] || out[j] == "same") continue;
+      double apart = 0;
+      for (int c = 0; c < 4; ++c) apart = std::max<double>(apart, cv::norm(corners[i][c] - corners[j][c]));
+      if (apart <= same_px) {
+        out[i] = "same";
+        break;
+      }
+      if (!centre_inside(i, j) && !centre_inside(j, i))
+        out[i] = out[j] = fmt::format("detected twice, {:.0f} px apart (two markers with one id, or a false decode)", apart);
+    }
+  return out;
+}
+
 }  // namespace
 
 Localization localize(const core::RgbImage& image, const core::CameraIntrinsics& K, const MarkerMap& map,
@@ -117,7 +143,8 @@ Localization localize(const core::RgbImage& image, const CameraCalibration& cali
   const cv::Mat distortion = calibration.distortion.empty() ? cv::Mat::zeros(1, 5, CV_64F) : cv::Mat(calibration.distortion, true).reshape(1, 1);
   auto detector = cv::aruco::DetectorParameters::create();
   detector->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
-  detector->minMarkerDistanceRate = params.min_marker_distance_rate; detector->cornerRefinementWinSize = 3;
+  detector->minMarkerDistanceRate = params.min_marker_distance_rate;
+  detector->cornerRefinementWinSize = params.corner_window_px;
   // The standing surface's normal, seen from the camera: the prior that resolves the planar flip.
   const Eigen::Vector3d expected_normal = T_base_camera.linear().transpose() * Eigen::Vector3d::UnitZ();
 
@@ -127,15 +154,38 @@ Localization localize(const core::RgbImage& image, const CameraCalibration& cali
   std::set<std::string> dictionaries;
   for (const auto& m : map.markers) dictionaries.insert(m.dictionary);
   std::vector<MapMarker> used_markers;
+  struct Candidate {  // a marker that passed every check
+    std::size_t index;  // into out.markers
+    const MapMarker* known;
+    std::vector<cv::Point2d> image;
+    double base_height;
+  };
+  std::vector<Candidate> candidates;
   for (const std::string& name : dictionaries) {
     const auto dict = cv::aruco::getPredefinedDictionary(static_cast<cv::aruco::PREDEFINED_DICTIONARY_NAME>(*core::aruco_dictionary(name)));
     std::vector<int> ids;
     std::vector<std::vector<cv::Point2f>> corners;
     cv::aruco::detectMarkers(gray, dict, corners, ids, detector);
+    // One marker can come back more than once (minMarkerDistanceRate 0.01 keeps what OpenCV's 0.05
+    // merged): its black square found at two of the adaptive threshold's window sizes, corners within
+    // a pixel or two (the real photographs of tests/localization/test_real_photos.cpp: one is kept),
+    // or overlapping outlines decoded as the same id (rendered printed markers: contours inside the
+    // black border, 86-92 % of its side face-on at 0.3 m, or a thin white margin's outline around it;
+    // the renderer's decals: quads 3-5 px apart). Those are judged by their poses below: the one that
+    // puts the base nearest the marker's surface is the marker's (a wrong outline is a wrong size, so
+    // a wrong distance). The same id at two places apart is two markers with one id, or a false
+    // decode: neither can be trusted.
+    const std::vector<std::string> duplicate = duplicate_detections(ids, corners, params.duplicate_corner_px);
     for (std::size_t i = 0; i < ids.size(); ++i) {
+      if (duplicate[i] == "same") continue;
       MarkerObservation o;
       o.id = ids[i];
       o.dictionary = name;
+      if (!duplicate[i].empty()) {
+        o.rejected = duplicate[i];
+        out.markers.push_back(o);
+        continue;
+      }
       const MapMarker* known = map.find(name, ids[i]);
       if (!known) {
         o.rejected = "not in the map";
@@ -189,17 +239,34 @@ Localization localize(const core::RgbImage& image, const CameraCalibration& cali
         o.rejected = fmt::format("reprojection error {:.2f} px", o.reprojection_px);
       } else {
         o.used = true;
-        const auto local = marker_corners(known->size);
-        for (int c = 0; c < 4; ++c) {
-          const Eigen::Vector3d w = known->T_world_marker * Eigen::Vector3d(local[c].x, local[c].y, local[c].z);
-          world_points.emplace_back(w.x(), w.y(), w.z());
-          image_points.push_back(img[c]);
-        }
-        used_markers.push_back(*known);
+        candidates.push_back({out.markers.size(), known, img, base_height});
       }
       out.markers.push_back(o);
-      if (o.used && (best < 0 || o.reprojection_px < out.markers[best].reprojection_px)) best = static_cast<int>(out.markers.size()) - 1;
     }
+  }
+  // Of overlapping outlines of one marker, the one whose pose puts the base nearest its surface.
+  for (const Candidate& c : candidates)
+    for (const Candidate& d : candidates) {
+      MarkerObservation& o = out.markers[c.index];
+      if (&c == &d || d.known != c.known || !out.markers[d.index].used || !o.used) continue;
+      const double mine = std::abs(c.base_height), theirs = std::abs(d.base_height);
+      if (mine > theirs || (mine == theirs && c.index > d.index)) {
+        o.used = false;
+        o.rejected = fmt::format("another outline of the same marker puts the base nearer its surface ({:.3f} m against {:.3f} m)",
+                                 mine, theirs);
+      }
+    }
+  for (const Candidate& c : candidates) {
+    const MarkerObservation& o = out.markers[c.index];
+    if (!o.used) continue;
+    const auto local = marker_corners(c.known->size);
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d w = c.known->T_world_marker * Eigen::Vector3d(local[k].x, local[k].y, local[k].z);
+      world_points.emplace_back(w.x(), w.y(), w.z());
+      image_points.push_back(c.image[k]);
+    }
+    used_markers.push_back(*c.known);
+    if (best < 0 || o.reprojection_px < out.markers[best].reprojection_px) best = static_cast<int>(c.index);
   }
   if (used_markers.empty()) {
     out.status = out.markers.empty() ? LocalizationStatus::no_marker : LocalizationStatus::no_usable_marker;

@@ -39,7 +39,8 @@ struct LocalizerParams {
   double prior_tolerance_deg = 25.0;
   double max_base_height = 0.03;
   double min_marker_distance_rate = 0.01;
-  int corner_window_px = 2;
+  int corner_window_px = 3;
+  double duplicate_corner_px = 2.0;
   bool on_marker_surface = true;
 
   template <class V>
@@ -50,7 +51,8 @@ struct LocalizerParams {
     ARA_PARAM(v, prior_tolerance_deg, "deg", "the chosen pose's normal must be within this of the expected one");
     ARA_PARAM(v, max_base_height, "m", "the base lies on the marker's surface; farther off, the pose is wrong");
     ARA_PARAM(v, min_marker_distance_rate, "", "OpenCV's minMarkerDistanceRate: candidates whose corners are closer than this times the perimeter are one; OpenCV's 0.05 merges a printed marker's black square with its white margin's outline when the margin is under about 1/20 of the side (5 mm of 80), keeps the margin's and finds no marker");
-    ARA_PARAM(v, corner_window_px, "px", "half-size of the sub-pixel corner refinement's window (OpenCV's 5 reaches a printed marker's white margin's outer edge, 5 mm = 6 px at 0.5 m, and pulls the corners)");
+    ARA_PARAM(v, corner_window_px, "px", "OpenCV's cornerRefinementWinSize, the half-size of the sub-pixel corner refinement's window (OpenCV's default is 5)");
+    ARA_PARAM(v, duplicate_corner_px, "px", "the same id detected twice with every corner within this is one detection (found at two threshold windows); overlapping outlines farther apart are judged by their poses, outlines apart are both rejected");
     ARA_PARAM(v, on_marker_surface, "", "the base is put on the marker's surface (its z the surface's normal, its origin on the plane): only x, y and the heading come from the image");
   }
 
