@@ -118,7 +118,7 @@ TEST(RealPhotos, TheCameraCalibrationFileReads) {
 // lies on the board), and the camera's pose from the markers agrees with the pose from the board's
 // chessboard corners: within 2 mm and 0.3 deg from all markers (the free pose, every degree of
 // freedom from the markers; and, as on the robot, the base put on the markers' surface with the
-// extrinsics known), within 8 mm and 3 deg from any one 2 cm marker (about 20 px) alone on the
+// extrinsics known), within 8 mm and 3 deg from any one 2 cm marker (16-33 px) alone on the
 // surface. A single marker's free pose is printed, not judged: so small a square fixes its own tilt
 // to degrees. OpenCV's default detector settings are run beside ours on the same photos.
 TEST(RealPhotos, TheChArUcoBoardsMarkersAreFoundAndAgreeWithItsCorners) {
