@@ -71,13 +71,9 @@ struct Board {
     cv::Mat cc, cid, rvec, tvec;
     *corners = ids.empty() ? 0 : cv::aruco::interpolateCornersCharuco(found, ids, gray, board, cc, cid, K, D);
     if (*corners < 12 || !cv::aruco::estimatePoseCharucoBoard(cc, cid, board, K, D, rvec, tvec)) return std::nullopt;
-    cv::Mat R;
-    cv::Rodrigues(rvec, R);
-    Eigen::Isometry3d T_camera_board = Eigen::Isometry3d::Identity();
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) T_camera_board.linear()(r, c) = R.at<double>(r, c);
-      T_camera_board.translation()[r] = tvec.at<double>(r);
-    }
+    const Eigen::Vector3d r(rvec.at<double>(0), rvec.at<double>(1), rvec.at<double>(2));
+    const Eigen::Isometry3d T_camera_board = Eigen::Translation3d(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2)) *
+                                             Eigen::AngleAxisd(r.norm(), r.normalized());
     Eigen::Isometry3d T_board_surface = Eigen::Isometry3d::Identity();
     T_board_surface.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
     return T_board_surface.inverse() * T_camera_board.inverse();
