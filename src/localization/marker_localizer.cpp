@@ -4,6 +4,7 @@
 #include <map>
 #include <numbers>
 #include <set>
+#include <utility>
 
 #include <fmt/format.h>
 #include <opencv2/aruco.hpp>
@@ -92,28 +93,36 @@ double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / std::numbers::pi;
 }
 
-// For each detection: "" to go on with it, "same" to skip it (every corner within `same_px` of an
-// earlier detection of the same id), else why it is rejected (the same id at two places: neither
-// outline's centre inside the other). Overlapping outlines of one id all go on: the poses judge them.
-std::vector<std::string> duplicate_detections(const std::vector<int>& ids, const std::vector<std::vector<cv::Point2f>>& corners,
-                                              double same_px) {
+double farthest_corner(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b) {
+  double apart = 0;
+  for (int c = 0; c < 4; ++c) apart = std::max<double>(apart, cv::norm(a[c] - b[c]));
+  return apart;
+}
+
+// Drops each detection whose every corner lies within same_px of an earlier one of the same id.
+void drop_repeats(std::vector<int>& ids, std::vector<std::vector<cv::Point2f>>& corners, double same_px) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    bool repeat = false;
+    for (std::size_t j = 0; j < kept && !repeat; ++j) repeat = ids[j] == ids[i] && farthest_corner(corners[i], corners[j]) <= same_px;
+    if (!repeat) ids[kept] = ids[i], corners[kept] = corners[i], ++kept;
+  }
+  ids.resize(kept), corners.resize(kept);
+}
+
+// For each detection, why it is rejected: its id also detected at another place, neither outline's
+// centre inside the other's; "" for the others (overlapping outlines of one id: the poses judge them).
+std::vector<std::string> ids_at_two_places(const std::vector<int>& ids, const std::vector<std::vector<cv::Point2f>>& corners) {
   std::vector<std::string> out(ids.size());
   auto centre_inside = [&](std::size_t a, std::size_t b) {
     const cv::Point2f centre = (corners[a][0] + corners[a][1] + corners[a][2] + corners[a][3]) / 4;
     return cv::pointPolygonTest(corners[b], centre, false) >= 0;
   };
   for (std::size_t i = 0; i < ids.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j) {
-      if (ids[j] != ids[i] || out[j] == "same") continue;
-      double apart = 0;
-      for (int c = 0; c < 4; ++c) apart = std::max<double>(apart, cv::norm(corners[i][c] - corners[j][c]));
-      if (apart <= same_px) {
-        out[i] = "same";
-        break;
-      }
-      if (!centre_inside(i, j) && !centre_inside(j, i))
-        out[i] = out[j] = fmt::format("detected twice, {:.0f} px apart (two markers with one id, or a false decode)", apart);
-    }
+    for (std::size_t j = 0; j < i; ++j)
+      if (ids[j] == ids[i] && !centre_inside(i, j) && !centre_inside(j, i))
+        out[i] = out[j] = fmt::format("detected twice, {:.0f} px apart (two markers with one id, or a false decode)",
+                                      farthest_corner(corners[i], corners[j]));
   return out;
 }
 
@@ -175,14 +184,14 @@ Localization localize(const core::RgbImage& image, const CameraCalibration& cali
     // puts the base nearest the marker's surface is the marker's (a wrong outline is a wrong size, so
     // a wrong distance). The same id at two places apart is two markers with one id, or a false
     // decode: neither can be trusted.
-    const std::vector<std::string> duplicate = duplicate_detections(ids, corners, params.duplicate_corner_px);
+    drop_repeats(ids, corners, params.duplicate_corner_px);
+    const std::vector<std::string> twice = ids_at_two_places(ids, corners);
     for (std::size_t i = 0; i < ids.size(); ++i) {
-      if (duplicate[i] == "same") continue;
       MarkerObservation o;
       o.id = ids[i];
       o.dictionary = name;
-      if (!duplicate[i].empty()) {
-        o.rejected = duplicate[i];
+      if (!twice[i].empty()) {
+        o.rejected = twice[i];
         out.markers.push_back(o);
         continue;
       }
@@ -244,18 +253,20 @@ Localization localize(const core::RgbImage& image, const CameraCalibration& cali
       out.markers.push_back(o);
     }
   }
-  // Of overlapping outlines of one marker, the one whose pose puts the base nearest its surface.
+  // Of overlapping outlines of one marker, the one whose pose puts the base nearest its surface
+  // (the first of equals).
+  auto nearer = [](const Candidate& a, const Candidate& b) {
+    return std::pair(std::abs(a.base_height), a.index) < std::pair(std::abs(b.base_height), b.index);
+  };
   for (const Candidate& c : candidates)
-    for (const Candidate& d : candidates) {
-      MarkerObservation& o = out.markers[c.index];
-      if (&c == &d || d.known != c.known || !out.markers[d.index].used || !o.used) continue;
-      const double mine = std::abs(c.base_height), theirs = std::abs(d.base_height);
-      if (mine > theirs || (mine == theirs && c.index > d.index)) {
-        o.used = false;
-        o.rejected = fmt::format("another outline of the same marker puts the base nearer its surface ({:.3f} m against {:.3f} m)",
-                                 mine, theirs);
+    for (const Candidate& d : candidates)
+      if (d.known == c.known && nearer(d, c)) {
+        out.markers[c.index].used = false;
+        out.markers[c.index].rejected = fmt::format(
+            "another outline of the same marker puts the base nearer its surface ({:.3f} m against {:.3f} m)", std::abs(c.base_height),
+            std::abs(d.base_height));
+        break;
       }
-    }
   for (const Candidate& c : candidates) {
     const MarkerObservation& o = out.markers[c.index];
     if (!o.used) continue;

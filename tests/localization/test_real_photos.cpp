@@ -166,7 +166,7 @@ TEST(RealPhotos, TheChArUcoBoardsMarkersAreFoundAndAgreeWithItsCorners) {
       EXPECT_LT(e.mm, 2.0);
       EXPECT_LT(e.deg, 0.3);
     }
-    // Each marker alone, the free pose.
+    // Each marker alone: on the surface (judged), and its free pose (printed).
     for (int id : in_view) {
       localization::MarkerMap one;
       one.markers.push_back(*map.find("DICT_6X6_250", id));
