@@ -40,6 +40,8 @@ mission:  # the autonomous mission (Fig. 1)
     map_cell_m: 0.01                      # [m] defect-map cell
     fix_blend_s: 2                        # [s] while driving, the tracker takes a fix's step in the estimate over this time constant (0: at once)
     weigh_map_votes: true                 # each frame's votes in the defect map weigh by the estimate's uncertainty (inspection::PoseUncertainty); off: every vote alike
+    map_on_measured_planes: true          # each frame's defect mask is laid on a member through the camera pose moved so that the plane the frame measured on that member lies on its drawn face (its tilt and distance from the depth, not from the estimate); off: through the estimate alone
+    map_plane_max_tilt_deg: 3             # [deg] a measured plane tilted more than this from the member's drawn face leaves that frame's pose as the estimate has it
     plane_tolerance_m: 0.012              # [m] a depth point this close to a perceived plane is on it (for the map)
     candidate_step_m: 0.05                # [m] grid of landings over a perceived plane's drawn face
     drawn_margin_m: 0.02                  # [m] a landing or follower placement only the drawing vouches for stays this far inside its face

@@ -1,6 +1,7 @@
 #include "ara/mission/drawing.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <limits>
 #include <set>
@@ -106,6 +107,17 @@ void connect(Drawing& d, const DrawingParams& p) {
         d.links[j].push_back(static_cast<int>(i));
       }
     }
+}
+
+std::optional<Eigen::Isometry3d> camera_on_face(const Eigen::Isometry3d& T_world_camera, const Eigen::Isometry3d& T_world_member,
+                                                const Eigen::Vector3d& p, const Eigen::Vector3d& n, double max_tilt_rad) {
+  const Eigen::Vector3d nm = T_world_member.linear().col(2);
+  Eigen::Vector3d n_world = (T_world_camera.linear() * n).normalized();
+  if (n_world.dot(nm) < 0) n_world = -n_world;
+  if (!n_world.allFinite() || std::acos(std::clamp(n_world.dot(nm), -1.0, 1.0)) > max_tilt_rad) return std::nullopt;
+  const Eigen::Vector3d p_world = T_world_camera * p;
+  return Eigen::Translation3d(p_world + nm * nm.dot(T_world_member.translation() - p_world)) * Eigen::Quaterniond::FromTwoVectors(n_world, nm) *
+         Eigen::Translation3d(-p_world) * T_world_camera;
 }
 
 int member_at(const Drawing& d, const Eigen::Vector3d& p, double tol) {

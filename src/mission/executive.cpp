@@ -448,6 +448,24 @@ struct Executive::Impl {
     }
   }
 
+  // The camera pose through which a frame's mask is laid on member m: the estimate, moved
+  // (camera_on_face) so that the plane most of the member's pixels lie on, as measured, lies on
+  // the drawn face. The depth knows the camera's distance to the steel and its tilt against it better
+  // than the odometry does: a centimetre of the estimate along the wall's normal, seen from the floor
+  // at 45 deg, would otherwise lay the wall's rust a centimetre up or down it. What the plane does not
+  // fix (along it, and about its normal) stays the estimate's.
+  Eigen::Isometry3d on_measured_plane(int m, const Eigen::Isometry3d& T_world_camera, const std::vector<perception::Surface>& planes,
+                                      const int* hits, const Eigen::Vector3d* sums) const {
+    if (!p.map_on_measured_planes || planes.empty()) return T_world_camera;
+    const std::size_t k = static_cast<std::size_t>(std::max_element(hits, hits + planes.size()) - hits);
+    if (hits[k] == 0) return T_world_camera;
+    const Eigen::Vector3d mean = sums[k] / hits[k];  // onto the measured plane
+    const Eigen::Vector3d on_plane = mean - planes[k].normal * planes[k].normal.dot(mean - planes[k].centroid);
+    return camera_on_face(T_world_camera, ex.drawing_.members[m].T_world_member, on_plane, planes[k].normal,
+                          p.map_plane_max_tilt_deg * std::numbers::pi / 180)
+        .value_or(T_world_camera);
+  }
+
   // The CNN's defect mask laid on each drawn member the frame sees: pixels whose depth point lies on a
   // perceived plane and, through the estimate, on that member's drawn face.
   void inspect(const hal::DepthFrame& f) {
@@ -459,22 +477,28 @@ struct Executive::Impl {
     const int n_members = static_cast<int>(ex.drawing_.members.size());
     std::vector<inspection::Mask> on(n_members);
     std::vector<int> hits(n_members, 0);
+    // Per member and plane: how many of its pixels lie on that plane, and their sum (camera frame).
+    const std::size_t n_planes = planes.size();
+    std::vector<int> plane_hits(n_members * n_planes, 0);
+    std::vector<Eigen::Vector3d> plane_sum(n_members * n_planes, Eigen::Vector3d::Zero());
     for (int v = 0; v < K.height; ++v)
       for (int u = 0; u < K.width; ++u) {
         const Eigen::Vector3d pc = f.cloud.at(2 * u, 2 * v).cast<double>();
         if (!pc.allFinite() || pc.norm() > p.inspect_range_m) continue;
-        bool on_plane = false;
-        for (const auto& s : planes)
-          if (std::abs(s.normal.dot(pc - s.centroid)) < p.plane_tolerance_m) {
-            on_plane = true;
+        std::size_t on_plane = n_planes;
+        for (std::size_t k = 0; k < n_planes; ++k)
+          if (std::abs(planes[k].normal.dot(pc - planes[k].centroid)) < p.plane_tolerance_m) {
+            on_plane = k;
             break;
           }
-        if (!on_plane) continue;
+        if (on_plane == n_planes) continue;
         const int m = member_at(ex.drawing_, T_world_camera * pc, p.member_tolerance_m);
         if (m < 0) continue;
         if (on[m].data.empty()) on[m] = inspection::Mask(K.width, K.height);
         on[m].at(u, v) = 255;
         ++hits[m];
+        ++plane_hits[m * n_planes + on_plane];
+        plane_sum[m * n_planes + on_plane] += pc;
       }
     std::optional<inspection::Mask> defect;
     // Each frame's votes weigh by how well the estimate knows where it looks: a frame taken just
@@ -496,7 +520,8 @@ struct Executive::Impl {
         g.rows = std::max(1, static_cast<int>(std::ceil(box.sizes().y() / g.cell)));
         mi.map = std::make_shared<inspection::DefectMap>(g);
       }
-      mi.map->add(*defect, K, T_world_camera, &on[m], uncertainty);
+      mi.map->add(*defect, K, on_measured_plane(m, T_world_camera, planes, &plane_hits[m * n_planes], &plane_sum[m * n_planes]), &on[m],
+                  uncertainty);
       ++mi.frames;
     }
     report().cnn_ms += ms_since(t0);

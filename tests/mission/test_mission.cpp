@@ -194,6 +194,42 @@ TEST(Drawing, MemberAtAndEnvironment) {
   EXPECT_LE(shift, 0.005 + 1e-12);
 }
 
+// A wall's face, 1 m ahead, facing the robot; the camera 0.55 m up, looking at it 45 deg down. The
+// estimate is off along the face's normal (1 cm) and tilted against it (1 deg about an axis in the
+// face): a measured plane gives both back, to the second order of the tilt. An error along the face
+// (2 cm sideways) is not the plane's to fix and stays.
+TEST(Drawing, ACameraOnAFaceTakesItsDistanceAndTiltFromTheMeasuredPlane) {
+  Eigen::Isometry3d T_world_wall = Eigen::Isometry3d::Identity();
+  T_world_wall.translation() = Eigen::Vector3d(1.0, 0.0, 0.4);
+  T_world_wall.linear() = Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // z = -x
+  ASSERT_TRUE(T_world_wall.linear().col(2).isApprox(-Eigen::Vector3d::UnitX(), 1e-12));
+  Eigen::Isometry3d T_world_camera = Eigen::Isometry3d::Identity();  // optical frame: z ahead, y down
+  T_world_camera.translation() = Eigen::Vector3d(0.3, 0.05, 0.55);
+  T_world_camera.linear() = (Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-std::numbers::pi / 2 - std::numbers::pi / 4, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  ASSERT_NEAR(T_world_camera.linear().col(2).dot(Eigen::Vector3d(1, 0, -1).normalized()), 1.0, 1e-12);
+  // What the depth measures: a point of the face and its normal, in the camera frame.
+  const Eigen::Vector3d p = T_world_camera.inverse() * Eigen::Vector3d(1.0, 0.1, 0.3);
+  const Eigen::Vector3d n = T_world_camera.linear().transpose() * Eigen::Vector3d::UnitX();  // either sign
+  const double tilt = std::numbers::pi / 180;
+  Eigen::Isometry3d error = Eigen::Translation3d(0.01, 0, 0) * Eigen::Translation3d(1.0, 0.3, 0.5) *
+                            Eigen::AngleAxisd(tilt, Eigen::Vector3d(0, 0.6, 0.8)) * Eigen::Translation3d(-1.0, -0.3, -0.5);
+  const auto fixed = mission::camera_on_face(error * T_world_camera, T_world_wall, p, n, 3 * tilt);
+  ASSERT_TRUE(fixed.has_value());
+  EXPECT_LT((fixed->translation() - T_world_camera.translation()).norm(), 0.1 * tilt * tilt);
+  EXPECT_LT(Eigen::AngleAxisd(fixed->linear().transpose() * T_world_camera.linear()).angle(), 1e-9);
+  // Without the plane the face's points would be off by centimetres where the camera's rays meet it.
+  EXPECT_GT(((error * T_world_camera).translation() - T_world_camera.translation()).norm(), 0.01);
+  // Along the face: kept as it was.
+  const Eigen::Isometry3d sideways = Eigen::Translation3d(0, 0.02, 0) * T_world_camera;
+  const auto kept = mission::camera_on_face(sideways, T_world_wall, p, -n, 3 * tilt);
+  ASSERT_TRUE(kept.has_value());
+  EXPECT_TRUE(kept->isApprox(sideways, 1e-12));
+  // A plane tilted beyond the bound is some other plane: no answer.
+  EXPECT_FALSE(mission::camera_on_face(error * T_world_camera, T_world_wall, p, n, 0.5 * tilt).has_value());
+}
+
 TEST(Drawing, BadDrawingsThrow) {
   mission::Drawing empty;
   EXPECT_THROW(mission::connect(empty, {}), core::InputError);

@@ -55,6 +55,16 @@ void connect(Drawing& drawing, const DrawingParams& params);
 /// nearest first; -1 when none.
 int member_at(const Drawing& drawing, const Eigen::Vector3d& p_world, double tol);
 
+/// The camera pose `T_world_camera` moved so that a plane it measured (point `p` on it and normal
+/// `n`, both in the camera frame; n's sign does not matter) lies on the drawn face `T_world_member`:
+/// turned about p (where the estimate puts it) so that the plane's normal is the face's, then moved
+/// along that normal onto the face. p itself thus moves only along the normal, as the evaluator
+/// lays the built face on the drawn one. The plane fixes the camera's distance to the face and its
+/// tilt against it; along the face and about its normal the pose stays as given. nullopt when
+/// the plane's normal is more than `max_tilt_rad` off the face's (another plane, or a bad fit).
+std::optional<Eigen::Isometry3d> camera_on_face(const Eigen::Isometry3d& T_world_camera, const Eigen::Isometry3d& T_world_member,
+                                                const Eigen::Vector3d& p, const Eigen::Vector3d& n, double max_tilt_rad);
+
 /// Every member's mesh in the frame of `T_world_base` (p_base = T_base_world p_world).
 std::vector<planning::Mesh> environment_in(const Drawing& drawing, const Eigen::Isometry3d& T_world_base);
 

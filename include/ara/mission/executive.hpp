@@ -68,6 +68,8 @@ struct MissionParams {
   double fresh_plane_max_tilt_deg = 10.0;
   double map_cell_m = 0.01;
   bool weigh_map_votes = true;
+  bool map_on_measured_planes = true;
+  double map_plane_max_tilt_deg = 3.0;
   double fix_blend_s = 2.0;
   double plane_tolerance_m = 0.012;
   double candidate_step_m = 0.05;
@@ -131,6 +133,8 @@ struct MissionParams {
     ARA_PARAM(v, map_cell_m, "m", "defect-map cell");
     ARA_PARAM(v, fix_blend_s, "s", "while driving, the tracker takes a fix's step in the estimate over this time constant (0: at once)");
     ARA_PARAM(v, weigh_map_votes, "", "each frame's votes in the defect map weigh by the estimate's uncertainty (inspection::PoseUncertainty); off: every vote alike");
+    ARA_PARAM(v, map_on_measured_planes, "", "each frame's defect mask is laid on a member through the camera pose moved so that the plane the frame measured on that member lies on its drawn face (its tilt and distance from the depth, not from the estimate); off: through the estimate alone");
+    ARA_PARAM(v, map_plane_max_tilt_deg, "deg", "a measured plane tilted more than this from the member's drawn face leaves that frame's pose as the estimate has it");
     ARA_PARAM(v, plane_tolerance_m, "m", "a depth point this close to a perceived plane is on it (for the map)");
     ARA_PARAM(v, candidate_step_m, "m", "grid of landings over a perceived plane's drawn face");
     ARA_PARAM(v, drawn_margin_m, "m", "a landing or follower placement only the drawing vouches for stays this far inside its face");
