@@ -516,6 +516,7 @@ MissionRun run_mission(const world::World& w, const kinematics::RobotModel& robo
       {"localization_error_mm", {{"median", median(loc)}, {"max", loc.empty() ? 0.0 : *std::max_element(loc.begin(), loc.end())}, {"samples", loc.size()}}},
       {"marker_fixes", rep.marker_fixes},
       {"edge_fixes", rep.edge_fixes},
+      {"plane_fixes", rep.plane_fixes},
       {"frames", rep.frames},
       {"camera_mount",
        {{"frames", rep.mount_calibration_frames},

@@ -15,6 +15,12 @@ mission:  # the autonomous mission (Fig. 1)
     marker_sigma_phi: 0.01                # [rad]
     edge_fixes: true                      # every frame, the edges of the face the robot stands on, as the camera sees them, matched to the drawing's (localization/edge_matcher.hpp) and fused into the odometry along what they fix
     edge_fix_max_tilt_deg: 8              # [deg] a standing face whose drawn plane is tilted more than this from the plane the robot stands on is not matched
+    plane_fixes: true                     # every frame, the planes of the members the robot does not stand on (a wall ahead), as measured, against their drawn planes: the normal's direction about the standing plane's fixes the heading, the distance the position along it
+    plane_fix_min_steepness_deg: 45       # [deg] a plane fixes only if its normal is at least this far from the standing plane's (a plane parallel to it fixes neither)
+    plane_fix_min_area_m2: 0.05           # [m^2] and only if at least this much of it is in view
+    plane_fix_max_incidence_deg: 60       # [deg] and only if the camera sees it within this angle of its normal
+    plane_fix_sigma_m: 0.01               # [m] a plane fix's standard deviation along its normal (each frame; the drawing's as-built error is up to 5 mm)
+    plane_fix_sigma_rad: 0.02             # [rad] its heading's
     edges:  # the standing plane's edges in the depth frame (perception/plane_edges.hpp)
       stride: 2                           # [px] every stride-th pixel of every stride-th row is classified
       run: 3                              # samples on the plane, then this many off it, along a row or column, make an edge

@@ -118,7 +118,13 @@ void MissionParams::validate() const {
   core::require_in_range("mission.fix_blend_s", fix_blend_s, 0.0, 60.0);
   core::require_in_range("mission.fresh_plane_max_tilt_deg", fresh_plane_max_tilt_deg, 0.0, 90.0);
   core::require_in_range("mission.edge_fix_max_tilt_deg", edge_fix_max_tilt_deg, 0.0, 90.0);
+  core::require_in_range("mission.plane_fix_min_steepness_deg", plane_fix_min_steepness_deg, 1.0, 90.0);
+  core::require_non_negative("mission.plane_fix_min_area_m2", plane_fix_min_area_m2);
+  core::require_in_range("mission.plane_fix_max_incidence_deg", plane_fix_max_incidence_deg, 0.0, 90.0);
+  core::require_positive("mission.plane_fix_sigma_m", plane_fix_sigma_m);
+  core::require_positive("mission.plane_fix_sigma_rad", plane_fix_sigma_rad);
   core::require_positive("mission.map_cell_m", map_cell_m);
+  core::require_in_range("mission.map_plane_max_tilt_deg", map_plane_max_tilt_deg, 0.0, 90.0);
   core::require_positive("mission.plane_tolerance_m", plane_tolerance_m);
   core::require_positive("mission.candidate_step_m", candidate_step_m);
   core::require_positive("mission.released_gap_m", released_gap_m);
@@ -399,6 +405,62 @@ struct Executive::Impl {
                         (after.phi - q.phi) * 180 / std::numbers::pi));
   }
 
+  // The planes of the members the robot does not stand on (a wall ahead), as this frame measures
+  // them, against their drawn planes. A plane at an angle to the standing one fixes two of the
+  // odometry's three: the direction of its normal about the standing plane's (the heading) and its
+  // distance (the position along that direction). A survey turn's drift (about 1 mm/s, 27-45 mm at
+  // its end) and the views' turns are taken out where the wall is in view, with no marker. A plane
+  // is the drawn member's when its centroid lies on that member's face within member_tolerance_m and
+  // fresh_plane_sigmas of the estimate along its normal, its normal within fresh_plane_max_tilt_deg.
+  void plane_fix(const perception::Decision& d) {
+    if (!p.plane_fixes || standing < 0) return;
+    const double min_horizontal = std::sin(p.plane_fix_min_steepness_deg * std::numbers::pi / 180);
+    for (const perception::SurfaceReport& r : d.surfaces) {
+      if (r.standing || r.area_m2 < p.plane_fix_min_area_m2) continue;
+      const Eigen::Vector3d nb = r.normal.normalized();
+      if (!nb.allFinite() || nb.head<2>().norm() < min_horizontal) continue;
+      const Eigen::Isometry3d T_world_base = estimate();
+      int m = -1;
+      for (int k = 0; k < static_cast<int>(ex.drawing_.members.size()); ++k) {
+        if (k == standing) continue;
+        const Eigen::Vector3d n_world = ex.drawing_.members[k].T_world_member.linear().col(2);
+        const double tol = p.member_tolerance_m + p.fresh_plane_sigmas * sigma_along(n_world);
+        if (member_at(ex.drawing_, T_world_base * r.centroid, tol) == k) {
+          m = k;
+          break;
+        }
+      }
+      if (m < 0) continue;
+      const control::Pose2 q = odometry.pose();
+      const Eigen::Isometry3d T_plane_member = T_world_surface.inverse() * ex.drawing_.members[m].T_world_member;
+      const Eigen::Vector3d n = T_plane_member.linear().col(2);
+      if (n.head<2>().norm() < min_horizontal) continue;
+      const auto Rz = [](double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); };
+      Eigen::Vector3d seen = Rz(q.phi) * nb;  // the measured normal in the odometry's plane, by the estimate
+      if (seen.dot(n) < 0) seen = -seen;
+      if (std::acos(std::clamp(seen.dot(n), -1.0, 1.0)) > p.fresh_plane_max_tilt_deg * std::numbers::pi / 180) continue;
+      // Seen too obliquely (the wall beside the robot in a turn), a plane's fit is off by degrees.
+      if (std::abs(nb.dot((r.centroid - T_base_camera.translation()).normalized())) < std::cos(p.plane_fix_max_incidence_deg * std::numbers::pi / 180))
+        continue;
+      const double phi = control::wrap_angle(q.phi + std::atan2(n.y(), n.x()) - std::atan2(seen.y(), seen.x()));
+      // The centroid on the drawn plane: g(x, y, phi) = n . (Rz(phi) c + (x, y, 0)) - n . o = 0, linearised
+      // at the estimate. Its row couples the heading (the centroid's lever about the base) with the
+      // position along n, so a heading error is not taken for a distance.
+      const Eigen::Vector3d c = Rz(q.phi) * r.centroid;
+      const double g = n.dot(c + Eigen::Vector3d(q.x, q.y, 0.0)) - n.dot(T_plane_member.translation());
+      const Eigen::Vector3d row(n.x(), n.y(), n.dot(Eigen::Vector3d::UnitZ().cross(c)));
+      // One pose that both rows measure: the heading phi, and a position that puts the centroid on the
+      // drawn plane with that heading (row . (measured - q) = -g).
+      const double shift = (-g - row.z() * control::wrap_angle(phi - q.phi)) / n.head<2>().squaredNorm();
+      const control::Pose2 measured{q.x + shift * n.x(), q.y + shift * n.y(), phi};
+      odometry.correct_along(measured, {Eigen::Vector3d::UnitZ(), row}, {p.plane_fix_sigma_rad, p.plane_fix_sigma_m});
+      const control::Pose2 after = odometry.pose();
+      if (report().plane_fixes++ == 0 || std::hypot(after.x - q.x, after.y - q.y) > 0.01)
+        event(fmt::format("plane fix: '{}' ({:.2f} m^2 in view) moved the estimate {:.1f} mm, {:.2f} deg", ex.drawing_.members[m].name,
+                          r.area_m2, 1e3 * std::hypot(after.x - q.x, after.y - q.y), (after.phi - q.phi) * 180 / std::numbers::pi));
+    }
+  }
+
   // ---- one camera frame: localise, perceive, inspect ----
   const perception::Decision& look() {
     auto t0 = Clock::now();
@@ -414,6 +476,7 @@ struct Executive::Impl {
     have_decision = true;
     report().perception_ms += ms_since(t0);
     calibrate_mount(last);
+    plane_fix(last);
     inspect(f);
     return last;
   }
@@ -656,10 +719,14 @@ struct Executive::Impl {
       }
       const kinematics::JointVector q = body.arm->joint_angles();
       const Eigen::Isometry3d T = chain.forward(q) * Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitX()) * Eigen::Translation3d(0, 0, -step);
-      // Next to a joint limit the solver may stop tens of micrometres short of its 10 um acceptance:
-      // a pose the sensors cannot tell from the target is good enough, the next reading corrects it.
+      // Next to a joint limit the solver may stop short of its 10 um acceptance: a pose the sensors
+      // cannot tell from the target is good enough, and so is one less than half the step from it
+      // (the sole comes nearer the steel, and the next reading corrects the rest). Without that,
+      // generated seeds 41, 69 and 107 (plane fixes on) left foot A 2.2 mm above the wall, the
+      // closest pose 0.32-0.36 mm from a 2 mm step, and its array stalled on the way down (a hold).
       const kinematics::IkResult sol = ik.solve(T, q);
-      const bool close = sol.error.position <= p.touch_tolerance_m && sol.error.rotation <= p.level_tolerance_m / p.sensor_spacing_m;
+      const bool close = sol.error.position <= std::max(p.touch_tolerance_m, 0.5 * step) &&
+                         sol.error.rotation <= p.level_tolerance_m / p.sensor_spacing_m;
       if (sol.status != kinematics::IkStatus::ok && !close) {
         stopped = "the arm cannot move it there: " + sol.reason;
         break;

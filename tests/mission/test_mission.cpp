@@ -393,6 +393,38 @@ TEST(Mission, LostMarkersFallBackOnOdometry) {
   EXPECT_LT(r.report["localization_error_mm"]["median"].get<double>(), 15.0 + mount_mm);
 }
 
+// Generated seed 17: the views turn the robot round twice (the skid drifts the estimate by
+// centimetres that nothing on the robot measures) and no marker is in view when they come back. The
+// wall, in view again then, fixes the heading and the distance to it (plane fixes): without them the
+// estimate stayed tens of millimetres off and the wall's landings were not found in the fresh frame
+// (stuck); with them the estimate is back within a centimetre or so and the mission completes.
+TEST(Mission, TheWallsPlaneTakesOutTheViewsDrift) {
+  double back_mm[2] = {-1, -1};
+  std::string status[2];
+  int fixes[2] = {0, 0};
+  for (const bool planes : {false, true}) {
+    bench::MissionRunOptions o;
+    o.seed = 17;
+    o.mission.plane_fixes = planes;
+    const bench::MissionRun r = bench::run_mission(bench::generated_world(17), robot(), facts(), nullptr, o);
+    EXPECT_FALSE(r.report["fell"].get<bool>());
+    status[planes] = r.report["status"].get<std::string>();
+    fixes[planes] = r.report["plane_fixes"].get<int>();
+    double t_back = -1;
+    for (const auto& e : r.report["events"])
+      if (e["what"].get<std::string>().rfind("views: back at their start", 0) == 0) t_back = e["t"].get<double>();
+    ASSERT_GT(t_back, 0) << "no views: the case is not tested";
+    for (const auto& s : r.samples)
+      if (s.t <= t_back + 0.5 && s.localization_error_mm >= 0) back_mm[planes] = s.localization_error_mm;
+  }
+  std::printf("the estimate's error as the views come back: %.1f mm with plane fixes, %.1f mm without\n", back_mm[true], back_mm[false]);
+  EXPECT_EQ(fixes[false], 0);
+  EXPECT_GT(fixes[true], 5);
+  EXPECT_GT(back_mm[false], 30.0) << "the views did not drift: the case is not tested";
+  EXPECT_LT(back_mm[true], 15.0);
+  EXPECT_EQ(status[true], "completed");
+}
+
 // Generated seeds 58 and 94 once fell: the survey turn's heading drift made the landings seen
 // before it wrong, and foot B's body struck the wall. The executive now jumps only on landings
 // re-measured within reach; these two end without a fall: completed, stuck (the wall is not in that
@@ -483,6 +515,7 @@ TEST(Mission, TheSurveyTurnKeepsTheEstimate) {
 TEST(Mission, ASurveyTurnsDriftDoesNotHideTheTarget) {
   bench::MissionRunOptions o;
   o.seed = 7;
+  o.mission.plane_fixes = false;  // they take the drift out where the wall is in view: the case would not arise
   const bench::MissionRun r = bench::run_mission(bench::generated_world(7), robot(), facts(), nullptr, o);
   ASSERT_EQ(r.report["status"], "completed") << r.report["reason"];
   double off_mm = 0, t_turned = -1;
@@ -545,6 +578,23 @@ TEST(Mission, TheSwingFootComesDownOnItsSensors) {
   }
 }
 
+// Generated seed 69: the follower ends with foot A 2.2 mm above the wall and the arm next to a joint
+// limit, where no pose within the solver's 10 um reaches the 2 mm step down; its closest was 0.32 mm
+// off. The guarded touch-down gave up, the array stalled on its way down, and the robot was held.
+// It now takes a closest pose that makes at least half the step, and the next reading does the rest.
+TEST(Mission, TheGuardedTouchDownTakesAPoseThatGetsNearer) {
+  const nlohmann::json j = completed_generated(69);
+  double a_moved = 0;
+  int gave_up = 0;
+  for (const auto& e : j["events"]) {
+    const std::string what = e["what"].get<std::string>();
+    if (what.rfind("guarded touch-down of foot_a: moved ", 0) == 0) a_moved = std::stod(what.substr(36));
+    gave_up += what.find("the arm cannot move it there") != std::string::npos;
+  }
+  EXPECT_GT(a_moved, 1.5);  // mm
+  EXPECT_EQ(gave_up, 0);
+}
+
 TEST(Mission, BadParametersThrow) {
   mission::MissionParams p;
   p.control_rate_hz = 0;
@@ -552,6 +602,16 @@ TEST(Mission, BadParametersThrow) {
   p = {};
   p.camera.width = 641;
   EXPECT_THROW(p.validate(), core::ParameterError);
+  p = {};
+  p.plane_fix_sigma_m = 0;
+  EXPECT_THROW(p.validate(), core::ParameterError);
+  p = {};
+  p.plane_fix_min_steepness_deg = 0;  // a plane parallel to the standing one fixes nothing
+  EXPECT_THROW(p.validate(), core::ParameterError);
+  p = {};
+  p.map_plane_max_tilt_deg = -1;
+  EXPECT_THROW(p.validate(), core::ParameterError);
+  EXPECT_NO_THROW(mission::MissionParams{}.validate());
 }
 
 // The camera's mount as calibrated is off by 1 deg and 5 mm here (the default model's error is

@@ -61,6 +61,12 @@ struct MissionParams {
   double marker_sigma_phi = 0.01;
   bool edge_fixes = true;
   double edge_fix_max_tilt_deg = 8.0;
+  bool plane_fixes = true;
+  double plane_fix_min_steepness_deg = 45.0;
+  double plane_fix_min_area_m2 = 0.05;
+  double plane_fix_max_incidence_deg = 60.0;
+  double plane_fix_sigma_m = 0.01;
+  double plane_fix_sigma_rad = 0.02;
   perception::PlaneEdgeParams edges;
   localization::EdgeMatchParams edge_match;
   double member_tolerance_m = 0.03;
@@ -125,6 +131,12 @@ struct MissionParams {
     ARA_PARAM(v, marker_sigma_phi, "rad", "");
     ARA_PARAM(v, edge_fixes, "", "every frame, the edges of the face the robot stands on, as the camera sees them, matched to the drawing's (localization/edge_matcher.hpp) and fused into the odometry along what they fix");
     ARA_PARAM(v, edge_fix_max_tilt_deg, "deg", "a standing face whose drawn plane is tilted more than this from the plane the robot stands on is not matched");
+    ARA_PARAM(v, plane_fixes, "", "every frame, the planes of the members the robot does not stand on (a wall ahead), as measured, against their drawn planes: the normal's direction about the standing plane's fixes the heading, the distance the position along it");
+    ARA_PARAM(v, plane_fix_min_steepness_deg, "deg", "a plane fixes only if its normal is at least this far from the standing plane's (a plane parallel to it fixes neither)");
+    ARA_PARAM(v, plane_fix_min_area_m2, "m^2", "and only if at least this much of it is in view");
+    ARA_PARAM(v, plane_fix_max_incidence_deg, "deg", "and only if the camera sees it within this angle of its normal");
+    ARA_PARAM(v, plane_fix_sigma_m, "m", "a plane fix's standard deviation along its normal (each frame; the drawing's as-built error is up to 5 mm)");
+    ARA_PARAM(v, plane_fix_sigma_rad, "rad", "its heading's");
     ARA_PARAM(v, edges, "", "the standing plane's edges in the depth frame (perception/plane_edges.hpp)");
     ARA_PARAM(v, edge_match, "", "their match to the drawn face's edges");
     ARA_PARAM(v, member_tolerance_m, "m", "how far off a drawn face a perceived point may be and still be on it");
@@ -206,7 +218,7 @@ struct MissionReport {
   std::vector<MemberInspection> members;   // one per drawing member
   std::vector<JumpRecord> jumps;
   std::vector<MissionEvent> events;
-  int frames = 0, marker_fixes = 0, edge_fixes = 0;
+  int frames = 0, marker_fixes = 0, edge_fixes = 0, plane_fixes = 0;
   double cnn_ms = 0, perception_ms = 0, localization_ms = 0, planning_ms = 0, capture_ms = 0;  // wall time by part
   bool fault = false;                      // a magnet fault or a lost grip held the robot
   // The correction the executive applies to the camera's calibrated mount (base frame, pre-multiplied:
