@@ -460,18 +460,21 @@ TEST(Mission, StanceAndLandingsWithinTheArmsReach) {
   EXPECT_GE(reachable, 6);
 }
 
-// Generated seed 41: the survey's full turn in place took 74 s of skid. With 60 s per turn it
-// stopped at 297 deg, facing 63 deg away from the wall, whose plane the fresh frame then did not
-// hold: stuck (4 of seeds 1-200 ended so). A full turn now has twice a half turn's time.
+// Generated seed 41 (until 2026-12-22; seed 176 since the plane fixes moved where 41's robot stands):
+// the survey's full turn in place took 74 s of skid. With 60 s per turn it stopped at 297 deg,
+// facing 63 deg away from the wall, whose plane the fresh frame then did not hold: stuck (4 of seeds
+// 1-200 ended so). A full turn now has twice a half turn's time.
 TEST(Mission, TheSurveyTurnsAllTheWayRound) {
-  const nlohmann::json j = completed_generated(41);
-  double turned = 0.0;
+  const nlohmann::json j = completed_generated(176);
+  double turned = 0.0, started = -1, took = 0;
   int timed_out = 0;
   for (const auto& e : j["events"]) {
     const std::string what = e["what"].get<std::string>();
-    if (what.rfind("survey: turned ", 0) == 0) turned = std::stod(what.substr(15));
+    if (what.rfind("survey: turning 360", 0) == 0) started = e["t"].get<double>();
+    if (what.rfind("survey: turned ", 0) == 0) turned = std::stod(what.substr(15)), took = e["t"].get<double>() - started;
     timed_out += what.find("(timed out)") != std::string::npos;
   }
+  EXPECT_GT(took, 60.0) << "the turn took less than a half turn's time: the case is not tested";
   EXPECT_GT(turned, 358.0);
   EXPECT_EQ(timed_out, 0);
 }
