@@ -1,4 +1,5 @@
 #include <cstdlib>
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 
@@ -11,9 +12,12 @@ namespace ara::core {
 namespace {
 namespace fs = std::filesystem;
 
-// Two data directories, `second` holding models/m.urdf; removed at the end.
+// Two data directories, `second` holding models/m.urdf; removed at the end. Each test (ctest runs
+// them as processes side by side) has its own: named by the random seed alone (0 unless shuffled),
+// one test's TearDown removed the other's files while it ran (seen under ctest -j2).
 struct TwoDirs : ::testing::Test {
-  fs::path root = fs::temp_directory_path() / ("ara_data_dir_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  fs::path root = fs::temp_directory_path() / ("ara_data_dir_" + std::to_string(::getpid()) + "_" +
+                                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::path first = root / "first", second = root / "second";
   void SetUp() override {
     fs::create_directories(first);
