@@ -405,13 +405,25 @@ struct Executive::Impl {
                         (after.phi - q.phi) * 180 / std::numbers::pi));
   }
 
+  // A measured plane that the estimate's drift may have moved off its member's drawn face: it is that
+  // member's while its centroid lies on the face within loose_tolerance (member_tolerance_m and
+  // fresh_plane_sigmas of the estimate along the face's normal) and its normal (world frame, either
+  // sign) within fresh_plane_max_tilt_deg of the face's. The fresh frame before a jump and the plane
+  // fixes both judge so.
+  double loose_tolerance(int member) const {
+    return p.member_tolerance_m + p.fresh_plane_sigmas * sigma_along(ex.drawing_.members[member].T_world_member.linear().col(2));
+  }
+  bool within_loose_tilt(int member, const Eigen::Vector3d& n_world) const {
+    return std::abs(n_world.normalized().dot(ex.drawing_.members[member].T_world_member.linear().col(2))) >=
+           std::cos(p.fresh_plane_max_tilt_deg * std::numbers::pi / 180);
+  }
+
   // The planes of the members the robot does not stand on (a wall ahead), as this frame measures
   // them, against their drawn planes. A plane at an angle to the standing one fixes two of the
   // odometry's three: the direction of its normal about the standing plane's (the heading) and its
   // distance (the position along that direction). A survey turn's drift (about 1 mm/s, 27-45 mm at
   // its end) and the views' turns are taken out where the wall is in view, with no marker. A plane
-  // is the drawn member's when its centroid lies on that member's face within member_tolerance_m and
-  // fresh_plane_sigmas of the estimate along its normal, its normal within fresh_plane_max_tilt_deg.
+  // is the drawn member's by the fresh frame's rule (loose_tolerance, within_loose_tilt).
   void plane_fix(const perception::Decision& d) {
     if (!p.plane_fixes || standing < 0) return;
     const double min_horizontal = std::sin(p.plane_fix_min_steepness_deg * std::numbers::pi / 180);
@@ -421,16 +433,9 @@ struct Executive::Impl {
       if (!nb.allFinite() || nb.head<2>().norm() < min_horizontal) continue;
       const Eigen::Isometry3d T_world_base = estimate();
       int m = -1;
-      for (int k = 0; k < static_cast<int>(ex.drawing_.members.size()); ++k) {
-        if (k == standing) continue;
-        const Eigen::Vector3d n_world = ex.drawing_.members[k].T_world_member.linear().col(2);
-        const double tol = p.member_tolerance_m + p.fresh_plane_sigmas * sigma_along(n_world);
-        if (member_at(ex.drawing_, T_world_base * r.centroid, tol) == k) {
-          m = k;
-          break;
-        }
-      }
-      if (m < 0) continue;
+      for (int k = 0; k < static_cast<int>(ex.drawing_.members.size()) && m < 0; ++k)
+        if (k != standing && member_at(ex.drawing_, T_world_base * r.centroid, loose_tolerance(k)) == k) m = k;
+      if (m < 0 || !within_loose_tilt(m, T_world_base.linear() * nb)) continue;
       const control::Pose2 q = odometry.pose();
       const Eigen::Isometry3d T_plane_member = T_world_surface.inverse() * ex.drawing_.members[m].T_world_member;
       const Eigen::Vector3d n = T_plane_member.linear().col(2);
@@ -438,7 +443,6 @@ struct Executive::Impl {
       const auto Rz = [](double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); };
       Eigen::Vector3d seen = Rz(q.phi) * nb;  // the measured normal in the odometry's plane, by the estimate
       if (seen.dot(n) < 0) seen = -seen;
-      if (std::acos(std::clamp(seen.dot(n), -1.0, 1.0)) > p.fresh_plane_max_tilt_deg * std::numbers::pi / 180) continue;
       // Seen too obliquely (the wall beside the robot in a turn), a plane's fit is off by degrees.
       if (std::abs(nb.dot((r.centroid - T_base_camera.translation()).normalized())) < std::cos(p.plane_fix_max_incidence_deg * std::numbers::pi / 180))
         continue;
@@ -980,12 +984,11 @@ struct Executive::Impl {
   // off by fresh_plane_sigmas of the estimate along its normal more, its normal near the drawn one.
   bool onto_fresh_plane(int target, std::vector<planning::LandingCandidate>& candidates) {
     const Eigen::Isometry3d T_world_base = estimate();
-    const Eigen::Vector3d drawn_n = ex.drawing_.members[target].T_world_member.linear().col(2);
-    const double tol = p.member_tolerance_m + p.fresh_plane_sigmas * sigma_along(drawn_n);
+    const double tol = loose_tolerance(target);
     auto on_target = [&](const perception::SurfaceReport& sr, bool loose) {
-      const Eigen::Vector3d c = T_world_base * sr.centroid, n = T_world_base.linear() * sr.normal;
+      const Eigen::Vector3d c = T_world_base * sr.centroid;
       if (!loose) return member_at(ex.drawing_, c, p.member_tolerance_m) == target;
-      return std::abs(n.dot(drawn_n)) >= std::cos(p.fresh_plane_max_tilt_deg * std::numbers::pi / 180) && member_at(ex.drawing_, c, tol) == target;
+      return within_loose_tilt(target, T_world_base.linear() * sr.normal) && member_at(ex.drawing_, c, tol) == target;
     };
     const perception::SurfaceReport* seen = nullptr;  // within member_tolerance_m first, as before
     for (bool loose : {false, true})
