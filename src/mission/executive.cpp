@@ -954,7 +954,8 @@ struct Executive::Impl {
       const planning::JumpPlanParams& pp = p.jump.landing.plan;
       const planning::TimedTrajectory replanned =
           again ? planning::time_parameterise(again.path, pp.max_velocity, pp.max_acceleration, pp.sample_period) : planning::TimedTrajectory{};
-      event(again ? std::string("the follower re-planned from the seated configuration")
+      event(again ? fmt::format("the follower re-planned from the seated configuration, foot A lifted {:.0f} mm off '{}'{}", 1e3 * again.lift_m, standing,
+                                again.lift_m < pp.standoff - 1e-9 ? " (a joint limit stops the lift there)" : "")
                   : "the follower could not be re-planned from the seated configuration (" + again.reason + "): the planned one, faded");
       if (!magnet(Foot::a, MagnetMode::released)) return finish(false, "standing_not_released", "foot A's array did not lift");
       if (!follow("follower", again ? replanned : *follower, Foot::a)) return finish(false, "motion", "the follower did not complete");

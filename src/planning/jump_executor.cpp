@@ -19,9 +19,9 @@ void JumpExecutionParams::validate() const {
   landing.validate();
   core::require_in_range("jump_execution.max_retries", max_retries, 0, 100);
   core::require_non_negative("jump_execution.follower_clearance_m", follower_clearance_m);
-  if (follower_clearance_m >= landing.plan.standoff)
-    throw core::ParameterError(fmt::format("jump_execution.follower_clearance_m ({}) must be less than landing.plan.standoff ({}): the lifted foot starts there",
-                                           follower_clearance_m, landing.plan.standoff));
+  if (follower_clearance_m >= follower_min_lift_m || follower_min_lift_m > landing.plan.standoff)
+    throw core::ParameterError(fmt::format("jump_execution: follower_clearance_m ({}) < follower_min_lift_m ({}) <= landing.plan.standoff ({}) must hold: the lifted foot starts there",
+                                           follower_clearance_m, follower_min_lift_m, landing.plan.standoff));
   if (!convenient.allFinite()) throw core::ParameterError("jump_execution.convenient is not finite");
   if (!mobile.matrix().allFinite()) throw core::ParameterError("jump_execution.mobile is not finite");
   core::require_positive("jump_execution.footprint_length", footprint_length);
@@ -45,13 +45,16 @@ bool on_surface(const Mesh& m, const Eigen::Vector3d& p, double tol) {
   return false;
 }
 
-// The moving foot straight up from its surface by `height` along its own z (the surface normal),
-// IK seeded step by step; empty when IK fails, a joint jumps, or it collides (the foot may touch
-// the surface it leaves: allow.landing_surface).
+// The moving foot straight up from its surface along its own z (the surface normal) by the
+// stand-off, IK seeded step by step; empty when IK fails or a joint jumps before min_lift, or it
+// collides (the foot may touch the surface it leaves: allow.landing_surface). A lift that a joint
+// limit stops on the way is taken once it is min_lift up (min_lift = stand-off: all of it or none).
 std::vector<JointVector> lift_off(const kinematics::SerialChain& chain, const CollisionChecker& checker, const JointVector& q,
-                                  const ContactAllowance& allow, const JumpPlanParams& p) {
-  const std::vector<JointVector> path = straight_along_z(kinematics::IkSolver(chain), q, chain.forward(q), p.standoff, p.approach_steps);
-  if (path.empty() || !dense_check(checker, path, allow, p.resolution)) return {};
+                                  const ContactAllowance& allow, const JumpPlanParams& p, double min_lift) {
+  const std::vector<JointVector> path =
+      straight_along_z_until_blocked(kinematics::IkSolver(chain), q, chain.forward(q), p.standoff, p.approach_steps);
+  const double lifted = p.standoff * static_cast<double>(path.size() - 1) / p.approach_steps;
+  if (lifted < min_lift - 1e-12 || !dense_check(checker, path, allow, p.resolution)) return {};
   return path;
 }
 
@@ -88,7 +91,7 @@ std::vector<JointVector> path_to_convenient(const kinematics::RobotModel& robot,
     return {};
   }
   const JumpPlanParams& pp = p.landing.plan;
-  std::vector<JointVector> to_conv = lift_off(robot.a_to_b, checker_a, mobile.q, {standing_surface, standing_surface}, pp);
+  std::vector<JointVector> to_conv = lift_off(robot.a_to_b, checker_a, mobile.q, {standing_surface, standing_surface}, pp, pp.standoff);
   if (to_conv.empty() || !dense_check(checker_a, {to_conv.back(), p.convenient}, {standing_surface, ""}, pp.resolution)) {
     why = "the move from the mobile configuration to P_conv is blocked";
     return {};
@@ -127,11 +130,12 @@ FollowerPlan plan_follower(const kinematics::RobotModel& robot, const std::vecto
   if (std::none_of(env_b.begin(), env_b.end(), [&](const Mesh& m) { return m.name == standing_surface; }))
     throw core::InputError(fmt::format("follower: no surface named '{}' in the environment", standing_surface));
   const CollisionChecker checker_b(robot, env_b, BaseFoot::b);
-  const std::vector<JointVector> lift = lift_off(robot.b_to_a, checker_b, q, {landing_surface, standing_surface}, pp);
+  const std::vector<JointVector> lift = lift_off(robot.b_to_a, checker_b, q, {landing_surface, standing_surface}, pp, p.follower_min_lift_m);
   if (lift.empty()) {
-    out.reason = "the follower cannot lift off its surface";
+    out.reason = fmt::format("the follower cannot lift off its surface ({:.0f} mm along its normal)", 1e3 * p.follower_min_lift_m);
     return out;
   }
+  out.lift_m = pp.standoff * static_cast<double>(lift.size() - 1) / pp.approach_steps;
   out.place = p.mobile.inverse();  // T_footB_footA of the mobile configuration
   if (!footprint_on(*it, out.place, p.footprint_length, p.footprint_width)) {
     out.reason = fmt::format("the follower's place ({:.2f}, {:.2f}) in the landing foot's frame is not on '{}'", out.place.translation().x(),

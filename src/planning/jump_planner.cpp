@@ -59,14 +59,21 @@ void JumpPlanParams::validate() const {
   core::require_positive("jump.sample_period", sample_period);
 }
 
-std::vector<JointVector> straight_along_z(const kinematics::IkSolver& ik, const JointVector& q, const Eigen::Isometry3d& from, double distance,
-                                          int steps) {
+std::vector<JointVector> straight_along_z_until_blocked(const kinematics::IkSolver& ik, const JointVector& q, const Eigen::Isometry3d& from,
+                                                        double distance, int steps) {
   std::vector<JointVector> path = {q};
   for (int k = 1; k <= steps; ++k) {
     const kinematics::IkResult r = ik.solve(from * Eigen::Translation3d(0, 0, distance * k / steps), path.back());
-    if (r.status != kinematics::IkStatus::ok || (r.q - path.back()).cwiseAbs().maxCoeff() >= 0.2) return {};
+    if (r.status != kinematics::IkStatus::ok || (r.q - path.back()).cwiseAbs().maxCoeff() >= 0.2) break;
     path.push_back(r.q);
   }
+  return path;
+}
+
+std::vector<JointVector> straight_along_z(const kinematics::IkSolver& ik, const JointVector& q, const Eigen::Isometry3d& from, double distance,
+                                          int steps) {
+  std::vector<JointVector> path = straight_along_z_until_blocked(ik, q, from, distance, steps);
+  if (path.size() != static_cast<std::size_t>(steps) + 1) return {};
   return path;
 }
 

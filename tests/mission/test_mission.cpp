@@ -546,7 +546,7 @@ TEST(Mission, TheFollowerStartsWhereTheArmIs) {
   int replanned = 0, faded = 0;
   for (const auto& e : j["events"]) {
     const std::string what = e["what"].get<std::string>();
-    replanned += what == "the follower re-planned from the seated configuration";
+    replanned += what.rfind("the follower re-planned from the seated configuration", 0) == 0;
     faded += what.rfind("follower starts ", 0) == 0;
   }
   EXPECT_EQ(replanned, 1);
@@ -596,6 +596,26 @@ TEST(Mission, TheGuardedTouchDownTakesAPoseThatGetsNearer) {
   }
   EXPECT_GT(a_moved, 1.5);  // mm
   EXPECT_EQ(gave_up, 0);
+}
+
+// Next to a limit of J4 the follower's lift straight off the floor stops 14-17 mm up. Until
+// 2026-12-25 a lift short of the full 2 cm stand-off refused the candidate, and generated seed 115
+// (and 89) ended stuck with every landing in reach refused so; the follower now starts from
+// where the lift stops once that is follower_min_lift_m (12 mm) up, 2 mm above the plane it keeps
+// clear of.
+TEST(Mission, TheFollowerLiftsOffAsFarAsAJointLimitLets) {
+  const nlohmann::json j = completed_generated(115);
+  double lift_mm = -1;
+  for (const auto& e : j["events"]) {
+    const std::string what = e["what"].get<std::string>();
+    const std::string prefix = "the follower re-planned from the seated configuration, foot A lifted ";
+    if (what.rfind(prefix, 0) == 0) {
+      lift_mm = std::stod(what.substr(prefix.size()));
+      EXPECT_NE(what.find("a joint limit stops the lift"), std::string::npos) << what;
+    }
+  }
+  EXPECT_GE(lift_mm, 12);
+  EXPECT_LT(lift_mm, 20);
 }
 
 TEST(Mission, BadParametersThrow) {

@@ -190,6 +190,14 @@ TEST(JumpExecutor, BadInputThrows) {
   JumpExecutionParams bad;
   bad.max_retries = -1;
   EXPECT_THROW(execute_jump(robot(), scene(), "floor", cands, bad, {}, 1), core::InputError);
+  // The follower's lift must clear the plane it keeps clear of, and cannot go past the stand-off.
+  for (const double lift : {0.01, 0.005, 0.021}) {
+    bad = {};
+    bad.follower_min_lift_m = lift;
+    EXPECT_THROW(bad.validate(), core::ParameterError) << lift;
+  }
+  bad.follower_min_lift_m = JumpExecutionParams{}.landing.plan.standoff;
+  EXPECT_NO_THROW(bad.validate());
 }
 
 TEST(JumpExecutor, BothFeetMustHaveSteelUnderThem) {

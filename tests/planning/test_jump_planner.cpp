@@ -87,3 +87,39 @@ TEST(JumpPlanner, OursSolvesEveryQueryWithValidShorterPaths) {
   EXPECT_DOUBLE_EQ(r["ours"]["valid_rate"].get<double>(), 1.0);
   EXPECT_LT(r["ours"]["path_length_rad"].get<double>(), r["plain"]["path_length_rad"].get<double>());
 }
+
+// A straight move that a joint limit stops on the way: straight_along_z refuses it whole, the
+// partial form returns it up to the last step within the limits, every pose on the line. The
+// configuration is near the follower's seat of generated seed 89, J4 0.05 rad short of its upper limit
+// (J4 moves about 9 mrad per mm there; the lift off the floor stopped 15-17 mm up).
+TEST(JumpPlanner, AStraightMoveStopsWhereAJointLimitStopsIt) {
+  const kinematics::SerialChain& chain = robot().b_to_a;
+  const kinematics::IkSolver ik(chain);
+  JointVector q;
+  q << 0.184, 2.405, -0.618, chain.upper()[3] - 0.05, 2.050, -0.582;
+  ASSERT_TRUE(chain.within_limits(q));
+  const Eigen::Isometry3d from = chain.forward(q);
+  int blocked = 0, whole = 0;
+  for (const double d : {0.02, -0.02}) {
+    const std::vector<JointVector> part = planning::straight_along_z_until_blocked(ik, q, from, d, 10);
+    const std::vector<JointVector> all = planning::straight_along_z(ik, q, from, d, 10);
+    ASSERT_FALSE(part.empty());
+    EXPECT_EQ((part.front() - q).norm(), 0.0);
+    for (std::size_t k = 0; k < part.size(); ++k) {
+      EXPECT_TRUE(chain.within_limits(part[k], 1e-9));
+      const Eigen::Isometry3d want = from * Eigen::Translation3d(0, 0, d * static_cast<double>(k) / 10);
+      EXPECT_LT(kinematics::pose_error(chain.forward(part[k]), want).position, 1e-5) << k;
+    }
+    if (part.size() == 11) {
+      ++whole;
+      ASSERT_EQ(all.size(), part.size());
+      for (std::size_t k = 0; k < part.size(); ++k) EXPECT_EQ((all[k] - part[k]).norm(), 0.0);
+    } else {
+      ++blocked;
+      EXPECT_TRUE(all.empty());
+      EXPECT_GT(part.size(), 1u);  // it stops on the way, not at the start
+    }
+  }
+  EXPECT_EQ(blocked, 1);
+  EXPECT_EQ(whole, 1);
+}

@@ -24,12 +24,14 @@ struct JumpExecutionParams {
   LandingParams landing;
   int max_retries = 2;
   double follower_clearance_m = 0.01;
+  double follower_min_lift_m = 0.012;
 
   template <class V>
   void visit(V& v) {
     ARA_PARAM(v, landing, "", "");
     ARA_PARAM(v, max_retries, "", "re-plans after failures (JumpSequence)");
-    ARA_PARAM(v, follower_clearance_m, "m", "once lifted off, the follower's foot keeps this far from the surface it left (its plane moved this much towards it for the plan; the collision check itself has no margin): the arm, hanging from the landing foot, sags and lags its path, and foot A's body struck the floor in two of generated seeds 1-200 (docs/mission.md); less than landing.plan.standoff");
+    ARA_PARAM(v, follower_clearance_m, "m", "once lifted off, the follower's foot keeps this far from the surface it left (its plane moved this much towards it for the plan; the collision check itself has no margin): the arm, hanging from the landing foot, sags and lags its path, and foot A's body struck the floor in two of generated seeds 1-200 (docs/mission.md); less than follower_min_lift_m");
+    ARA_PARAM(v, follower_min_lift_m, "m", "the follower's lift straight off the surface it leaves goes the stand-off, or as far as a joint limit lets it once it is this far up (more than follower_clearance_m): next to a limit of J4 the lift stopped 14-17 mm up and the candidate was refused (generated seeds 89 and 115, docs/mission.md)");
     ARA_PARAM(v, convenient, "rad", "P_conv: foot B lifted behind the robot (the paper's convenient pose), joints 1-6");
     ARA_PARAM(v, mobile, "", "T_footA_footB of the mobile configuration (m, rad)");
   }
@@ -56,13 +58,15 @@ struct FollowerPlan {
   explicit operator bool() const { return planned; }
   std::string reason;                          // why not, when not planned
   std::vector<kinematics::JointVector> path;   // from q: foot A lifted off, then RRT-Connect to its place
+  double lift_m = 0.0;                         // how far the lift goes (the stand-off, or less next to a joint limit)
   Eigen::Isometry3d place = Eigen::Isometry3d::Identity();  // T_footB_footA where it ends (params.mobile^-1)
 };
 
 /// Plans the follower with foot B standing at `T_footA_footB` in `environment`'s frame (foot A's, as
 /// for execute_jump) and the arm at `q`: the landing as planned, or as measured once foot B is seated
 /// (a guarded touch-down and a compliant seat leave it a few degrees from the plan). Foot A is lifted
-/// straight off `standing_surface` by the stand-off, then planned in foot B's frame (the reversed
+/// straight off `standing_surface` by the stand-off (or as far as a joint limit lets it, at least
+/// follower_min_lift_m), then planned in foot B's frame (the reversed
 /// chain, checked densely) to its mobile-configuration place, which must lie on `landing_surface`.
 /// Bounded and seeded: the same input gives the same path at any load. Never throws for a follower
 /// that cannot be planned (the reason says why); InputError for a surface not in `environment`.

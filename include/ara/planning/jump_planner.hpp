@@ -102,6 +102,10 @@ JumpPlan plan_jump(const kinematics::RobotModel& robot, const CollisionChecker& 
 /// when a solve fails or a joint moves 0.2 rad or more in one step. Not collision-checked.
 std::vector<kinematics::JointVector> straight_along_z(const kinematics::IkSolver& ik, const kinematics::JointVector& q,
                                                       const Eigen::Isometry3d& from, double distance, int steps);
+/// The same path as far as it goes: up to the last step before a solve fails or a joint would move
+/// 0.2 rad or more (a joint limit on the way, or another branch of the IK); at least {q}.
+std::vector<kinematics::JointVector> straight_along_z_until_blocked(const kinematics::IkSolver& ik, const kinematics::JointVector& q,
+                                                                    const Eigen::Isometry3d& from, double distance, int steps);
 
 /// True when every state at most `resolution` apart (max joint step) on the polyline is collision-free.
 bool dense_check(const CollisionChecker& checker, const std::vector<kinematics::JointVector>& path, const ContactAllowance& allow,
