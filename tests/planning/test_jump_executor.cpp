@@ -247,6 +247,7 @@ TEST(JumpExecutor, TheFollowerIsPlannedFromTheLandingAsSeated) {
   for (auto& m : env_b)
     for (auto& v : m.vertices) v = seated.inverse() * v;
   const CollisionChecker checker_b(robot(), env_b, BaseFoot::b);
+  EXPECT_DOUBLE_EQ(fp.lift_m, JumpPlanParams{}.standoff);  // no joint limit on the way here: all of it
   const std::size_t lift = static_cast<std::size_t>(JumpPlanParams{}.approach_steps) + 1;
   ASSERT_GT(fp.path.size(), lift);
   EXPECT_TRUE(dense_check(checker_b, {fp.path.begin(), fp.path.begin() + lift}, {"target", "floor"}, 0.005));
