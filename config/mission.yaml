@@ -90,7 +90,7 @@ mission:  # the autonomous mission (Fig. 1)
     max_candidates: 40                    # landings handed to the landing choice: those within the arm's reach first, each group best first
     reach_ik_attempts: 20                 # IK restarts of the reach check (landing and stand-off within the joint limits) that orders the landings and chooses the stance
     stance_step_m: 0.02                   # [m] where foot A stops before a jump: searched in these steps along the lane that is left
-    min_reachable: 6                      # the stance nearest to reach_m from the best landing that has at least this many landings within reach; from a stance with fewer (but some) the survey turn before the jump is not turned: a turn in place moves the feet by centimetres and can leave none within reach
+    min_reachable: 6                      # the stance nearest to reach_m from the best landing that has at least this many landings within reach
     mount_calibration_frames: 10          # the camera mount's roll, pitch and height are corrected on the surface the sole stands on, a running mean over this many frames; 0: off
     max_jumps: 8                          # jumps at most in one mission
     max_sim_time_s: 900                   # [s] of robot time: the outer safety net (status aborted)

@@ -1051,8 +1051,8 @@ struct Executive::Impl {
   // How far foot A drives on along its heading before the jump: of the stances every stance_step_m
   // from here to one step past where the best landing is reach_m ahead (within the lane that is
   // left), the nearest to that point from which at least min_reachable landings are within reach;
-  // failing that, the one with the most (`in_reach`: how many, counted up to min_reachable).
-  double choose_stance(int member, const std::vector<planning::LandingCandidate>& landings, int& in_reach) {
+  // failing that, the one with the most.
+  double choose_stance(int member, const std::vector<planning::LandingCandidate>& landings) {
     const Eigen::Isometry3d T0 = estimate();
     const double room = lane_length(member);
     const double ahead = (T0.inverse() * landings.front().pose).translation().x();
@@ -1073,7 +1073,6 @@ struct Executive::Impl {
     }
     event(fmt::format("stance: {:.2f} m on (the best landing {:.2f} m ahead; {}{} within reach from there)", best, ahead,
                       best_n >= p.min_reachable ? "at least " : "", best_n));
-    in_reach = best_n;
     return best;
   }
 
@@ -1530,19 +1529,11 @@ struct Executive::Impl {
       }
       // The landings seen from here, kept in the world; then closer, to a stance from which they are
       // within reach (the camera, looking down ahead, cannot see a landing that close).
-      int in_reach = 0;
       {
-        const double d = choose_stance(current, found, in_reach);
+        const double d = choose_stance(current, found);
         if (d > 0.01 && !drive_straight(current, d, false, "approach")) break;
       }
-      // A turn in place moves the feet by centimetres (the pivot wanders, docs/mission.md): from a
-      // stance with only a few landings within reach it can leave none (generated seed 73), so the
-      // jump goes first there and the survey is not turned.
-      if (in_reach > 0 && in_reach < p.min_reachable)
-        event(fmt::format("no survey: only {} landing{} within reach from this stance, and a turn in place moves the feet", in_reach,
-                          in_reach == 1 ? "" : "s"));
-      else if (!survey(current))
-        break;
+      if (!survey(current)) break;
       enter(Mode::perceive, fmt::format("within reach of '{}': a fresh frame of its plane", ex.drawing_.members[target].name));
       look();
       // Landings that old (a survey turn's heading drift since) would put the foot where the steel

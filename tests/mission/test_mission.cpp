@@ -618,22 +618,6 @@ TEST(Mission, TheFollowerLiftsOffAsFarAsAJointLimitLets) {
   EXPECT_LT(lift_mm, 20);
 }
 
-// A turn in place moves the feet by centimetres. Generated seed 73's stance had one landing within
-// reach; the survey turn there left none, and the run ended stuck. From a stance with fewer than
-// min_reachable landings within reach (but some) the jump now goes first, without the survey.
-TEST(Mission, AStanceWithFewLandingsInReachIsNotSurveyed) {
-  const nlohmann::json j = completed_generated(73);
-  int skipped = 0, surveys = 0;
-  for (const auto& e : j["events"]) {
-    const std::string what = e["what"].get<std::string>();
-    skipped += what.rfind("no survey: only 1 landing within reach from this stance", 0) == 0;
-    surveys += what.rfind("survey: turning", 0) == 0;
-  }
-  EXPECT_EQ(skipped, 1);
-  EXPECT_EQ(surveys, 0);
-  EXPECT_EQ(j["jumps"]["succeeded"], 1);
-}
-
 TEST(Mission, BadParametersThrow) {
   mission::MissionParams p;
   p.control_rate_hz = 0;

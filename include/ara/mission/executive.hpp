@@ -176,7 +176,7 @@ struct MissionParams {
     ARA_PARAM(v, max_candidates, "", "landings handed to the landing choice: those within the arm's reach first, each group best first");
     ARA_PARAM(v, reach_ik_attempts, "", "IK restarts of the reach check (landing and stand-off within the joint limits) that orders the landings and chooses the stance");
     ARA_PARAM(v, stance_step_m, "m", "where foot A stops before a jump: searched in these steps along the lane that is left");
-    ARA_PARAM(v, min_reachable, "", "the stance nearest to reach_m from the best landing that has at least this many landings within reach; from a stance with fewer (but some) the survey turn before the jump is not turned: a turn in place moves the feet by centimetres and can leave none within reach");
+    ARA_PARAM(v, min_reachable, "", "the stance nearest to reach_m from the best landing that has at least this many landings within reach");
     ARA_PARAM(v, mount_calibration_frames, "",
               "the camera mount's roll, pitch and height are corrected on the surface the sole stands on, a running mean over this many frames; 0: off");
     ARA_PARAM(v, max_jumps, "", "jumps at most in one mission");
