@@ -49,12 +49,16 @@ bool on_surface(const Mesh& m, const Eigen::Vector3d& p, double tol) {
 // stand-off, IK seeded step by step; empty when IK fails or a joint jumps before min_lift, or it
 // collides (the foot may touch the surface it leaves: allow.landing_surface). A lift that a joint
 // limit stops on the way is taken once it is min_lift up (min_lift = stand-off: all of it or none).
+// How far a lift path of straight_along_z's steps goes along its normal (m).
+double lifted_by(const std::vector<JointVector>& path, const JumpPlanParams& p) {
+  return p.standoff * static_cast<double>(path.size() - 1) / p.approach_steps;
+}
+
 std::vector<JointVector> lift_off(const kinematics::SerialChain& chain, const CollisionChecker& checker, const JointVector& q,
                                   const ContactAllowance& allow, const JumpPlanParams& p, double min_lift) {
   const std::vector<JointVector> path =
       straight_along_z_until_blocked(kinematics::IkSolver(chain), q, chain.forward(q), p.standoff, p.approach_steps);
-  const double lifted = p.standoff * static_cast<double>(path.size() - 1) / p.approach_steps;
-  if (lifted < min_lift - 1e-12 || !dense_check(checker, path, allow, p.resolution)) return {};
+  if (lifted_by(path, p) < min_lift - 1e-12 || !dense_check(checker, path, allow, p.resolution)) return {};
   return path;
 }
 
@@ -135,7 +139,7 @@ FollowerPlan plan_follower(const kinematics::RobotModel& robot, const std::vecto
     out.reason = fmt::format("the follower cannot lift off its surface ({:.0f} mm along its normal)", 1e3 * p.follower_min_lift_m);
     return out;
   }
-  out.lift_m = pp.standoff * static_cast<double>(lift.size() - 1) / pp.approach_steps;
+  out.lift_m = lifted_by(lift, pp);
   out.place = p.mobile.inverse();  // T_footB_footA of the mobile configuration
   if (!footprint_on(*it, out.place, p.footprint_length, p.footprint_width)) {
     out.reason = fmt::format("the follower's place ({:.2f}, {:.2f}) in the landing foot's frame is not on '{}'", out.place.translation().x(),
