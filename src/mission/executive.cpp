@@ -147,6 +147,9 @@ void MissionParams::validate() const {
   core::require_positive("mission.turn_timeout_s", turn_timeout_s);
   core::require_positive("mission.turn_position_sigma_m", turn_position_sigma_m);
   core::require_in_range("mission.turn_pivot_offset_m", turn_pivot_offset_m, -0.1, 0.1);
+  core::require_non_negative("mission.turn_min_rate", turn_min_rate);
+  core::require_non_negative("mission.turn_rate_settle_s", turn_rate_settle_s);
+  core::require_positive("mission.turn_rate_window_s", turn_rate_window_s);
   core::require_non_negative("mission.guard_settle_s", guard_settle_s);
   core::require_non_negative("mission.standoff_m", standoff_m);
   core::require_positive("mission.sensor_spacing_m", sensor_spacing_m);
@@ -1215,7 +1218,17 @@ struct Executive::Impl {
   // Turns in place by dphi (rad) on the gyro-fused heading, a frame every turn_frame_rad. The wheels'
   // encoders cannot see the skid, so the position follows the turn's geometry (turned) step by step;
   // the frames' marker and edge fixes correct what that misses.
-  bool turn(int member, double dphi, const std::string& why) {
+  //
+  // The skid turn settles within its first two seconds into one of a few steady rates (about 10.6,
+  // 7 or 5 deg/s on the simulated robot), and the slowest is the one that walks: its pivot sits
+  // 8-9 cm to the side of the feet's midpoint, so the pair runs round a circle of 17 cm across and
+  // the estimate loses it; the turns in which foot A's array stalled were all of that kind
+  // (docs/mission.md, "The skid turn's slow mode"). Which rate a turn takes differs with the way
+  // round. So once the commanded rate is up for turn_rate_settle_s, the gyro's rate is measured
+  // over turn_rate_window_s: a turn slower than turn_min_rate stops and goes the other way round
+  // to the same heading (a full turn: a full turn the other way, back to where it began), once,
+  // where that sweep fits on the face.
+  bool turn(int member, double dphi, const std::string& why, bool may_reverse = true) {
     if (!turn_fits(member, dphi)) {
       event(fmt::format("{}: no room to turn on '{}' (a foot would leave the face)", why, ex.drawing_.members[member].name));
       return true;
@@ -1227,7 +1240,8 @@ struct Executive::Impl {
     double done = 0.0, last_frame = 0.0, phi = q0.phi;  // turned so far (unwrapped), rad
     double moved_for = 0.0;                              // the turn for which the geometry's displacement is in
     double omega = 0.0;                                  // commanded turn rate, ramped
-    bool reached = false;
+    double up_since = -1.0, window_from = 0.0;           // the commanded rate at turn_rate since; `done` as the window began
+    bool reached = false, measured = !may_reverse || p.turn_min_rate <= 0.0, windowing = false, reverse = false;
     const double timeout = p.turn_timeout_s * std::max(1.0, std::abs(dphi) / std::numbers::pi);
     while (alive && !faulted && now() - t0 < timeout) {
       if (!wait(dt)) break;
@@ -1244,6 +1258,31 @@ struct Executive::Impl {
       double vl = 0, vr = 0;
       const double want = std::clamp(p.turn_gain * err, -p.turn_rate, p.turn_rate);
       omega = std::clamp(want, omega - p.turn_accel * dt, omega + p.turn_accel * dt);
+      if (!measured) {
+        const double t = now() - t0;
+        if (std::abs(omega) < p.turn_rate - 1e-9) {
+          up_since = -1.0;
+          windowing = false;
+        } else if (up_since < 0) {
+          up_since = t;
+        } else if (!windowing && t - up_since >= p.turn_rate_settle_s) {
+          windowing = true;
+          window_from = done;
+        } else if (windowing && t - up_since >= p.turn_rate_settle_s + p.turn_rate_window_s) {
+          measured = true;
+          const double rate = std::abs(done - window_from) / p.turn_rate_window_s;
+          const double back = (dphi - done) - std::copysign(2 * std::numbers::pi, dphi);
+          const double other = std::abs(dphi) >= 2 * std::numbers::pi - 1e-9 ? back - std::copysign(2 * std::numbers::pi, dphi) : back;
+          if (rate < p.turn_min_rate) {
+            reverse = turn_fits(member, other);
+            event(fmt::format("{}: turning {:.1f} deg/s after {:.0f} deg, slower than {:.1f} deg/s (the skid's walking mode): {}", why,
+                              rate * 180 / std::numbers::pi, std::abs(done) * 180 / std::numbers::pi, p.turn_min_rate * 180 / std::numbers::pi,
+                              reverse ? fmt::format("the other way round, {:.0f} deg", other * 180 / std::numbers::pi)
+                                      : "the other way round does not fit, on as it is"));
+            if (reverse) break;
+          }
+        }
+      }
       control::mix(0.0, omega, p.drive, vl, vr);
       body.drive->command(Foot::a, vl * per_wheel, vr * per_wheel);
       body.drive->command(Foot::b, -vr * per_wheel, -vl * per_wheel);
@@ -1262,6 +1301,10 @@ struct Executive::Impl {
       done += control::wrap_angle(odometry.pose().phi - phi);
       phi = odometry.pose().phi;
       follow_turn(q0, done, moved_for, dphi >= 0 ? 1.0 : -1.0);
+    }
+    if (reverse) {
+      const double back = (dphi - done) - std::copysign(2 * std::numbers::pi, dphi);
+      return turn(member, std::abs(dphi) >= 2 * std::numbers::pi - 1e-9 ? back - std::copysign(2 * std::numbers::pi, dphi) : back, why, false);
     }
     event(fmt::format("{}: turned {:.1f} deg{}", why, done * 180 / std::numbers::pi, reached ? "" : " (timed out)"));
     look();

@@ -42,8 +42,7 @@ const core::RobotFacts& facts() {
 }
 
 // The report of a mission on generated seed `seed`, which must complete without a fall.
-nlohmann::json completed_generated(std::uint64_t seed) {
-  bench::MissionRunOptions o;
+nlohmann::json completed_generated(std::uint64_t seed, bench::MissionRunOptions o = {}) {
   o.seed = seed;
   nlohmann::json j = bench::run_mission(bench::generated_world(seed), robot(), facts(), nullptr, o).report;
   EXPECT_FALSE(j["fell"].get<bool>()) << seed << ": " << j["reason"];
@@ -397,7 +396,9 @@ TEST(Mission, LostMarkersFallBackOnOdometry) {
 // centimetres that nothing on the robot measures) and no marker is in view when they come back. The
 // wall, in view again then, fixes the heading and the distance to it (plane fixes): without them the
 // estimate stayed tens of millimetres off and the wall's landings were not found in the fresh frame
-// (stuck); with them the estimate is back within a centimetre or so and the mission completes.
+// (stuck); with them the estimate is back within a centimetre or so and the mission completes. One
+// of those turns is in the skid's walking mode, which since 2026-12-25 goes the other way round
+// (turn_min_rate) and no longer drifts: the test turns as before, to keep the drift to take out.
 TEST(Mission, TheWallsPlaneTakesOutTheViewsDrift) {
   double back_mm[2] = {-1, -1};
   std::string status[2];
@@ -406,6 +407,7 @@ TEST(Mission, TheWallsPlaneTakesOutTheViewsDrift) {
     bench::MissionRunOptions o;
     o.seed = 17;
     o.mission.plane_fixes = planes;
+    o.mission.turn_min_rate = 0;  // the views' turns keep the skid's walking mode: the drift to take out
     const bench::MissionRun r = bench::run_mission(bench::generated_world(17), robot(), facts(), nullptr, o);
     EXPECT_FALSE(r.report["fell"].get<bool>());
     status[planes] = r.report["status"].get<std::string>();
@@ -463,9 +465,12 @@ TEST(Mission, StanceAndLandingsWithinTheArmsReach) {
 // Generated seed 41 (until 2026-12-22; seed 176 since the plane fixes moved where 41's robot stands):
 // the survey's full turn in place took 74 s of skid. With 60 s per turn it stopped at 297 deg,
 // facing 63 deg away from the wall, whose plane the fresh frame then did not hold: stuck (4 of seeds
-// 1-200 ended so). A full turn now has twice a half turn's time.
+// 1-200 ended so). A full turn now has twice a half turn's time. That turn was the skid's slow
+// mode, which since 2026-12-25 goes the other way round (turn_min_rate): the test keeps it.
 TEST(Mission, TheSurveyTurnsAllTheWayRound) {
-  const nlohmann::json j = completed_generated(176);
+  bench::MissionRunOptions o;
+  o.mission.turn_min_rate = 0;
+  const nlohmann::json j = completed_generated(176, o);
   double turned = 0.0, started = -1, took = 0;
   int timed_out = 0;
   for (const auto& e : j["events"]) {
@@ -519,6 +524,7 @@ TEST(Mission, ASurveyTurnsDriftDoesNotHideTheTarget) {
   bench::MissionRunOptions o;
   o.seed = 7;
   o.mission.plane_fixes = false;  // they take the drift out where the wall is in view: the case would not arise
+  o.mission.turn_min_rate = 0;    // the drift is the survey's slow mode, which would go the other way round
   const bench::MissionRun r = bench::run_mission(bench::generated_world(7), robot(), facts(), nullptr, o);
   ASSERT_EQ(r.report["status"], "completed") << r.report["reason"];
   double off_mm = 0, t_turned = -1;
@@ -618,9 +624,33 @@ TEST(Mission, TheFollowerLiftsOffAsFarAsAJointLimitLets) {
   EXPECT_LT(lift_mm, 20);
 }
 
+// The skid turn settles into one of a few steady rates, and the slowest (about 5 deg/s) walks the
+// pair round a circle of 17 cm across: in generated seed 153 a view's half turn went so, the
+// estimate ended 14 cm off and foot A's array stalled on the rock in the next turn (a hold). A turn
+// measured slower than turn_min_rate now goes the other way round (once), and the run completes
+// with the estimate within centimetres throughout (with turn_min_rate 0 this run is held, foot A's
+// array stalled and the estimate 145 mm off: checked 2026-12-25).
+TEST(Mission, ASlowTurnGoesTheOtherWayRound) {
+  const nlohmann::json j = completed_generated(153);
+  int slow = 0;
+  for (const auto& e : j["events"]) {
+    const std::string what = e["what"].get<std::string>();
+    if (what.find("(the skid's walking mode): the other way round") != std::string::npos) ++slow;
+  }
+  EXPECT_GE(slow, 1);
+  EXPECT_LT(j["localization_error_mm"]["max"].get<double>(), 40.0);
+  EXPECT_FALSE(j["fault"].get<bool>());
+}
+
 TEST(Mission, BadParametersThrow) {
   mission::MissionParams p;
   p.control_rate_hz = 0;
+  EXPECT_THROW(p.validate(), core::ParameterError);
+  p = {};
+  p.turn_rate_window_s = 0;
+  EXPECT_THROW(p.validate(), core::ParameterError);
+  p = {};
+  p.turn_min_rate = -0.1;
   EXPECT_THROW(p.validate(), core::ParameterError);
   p = {};
   p.camera.width = 641;

@@ -107,6 +107,9 @@ struct MissionParams {
   double turn_timeout_s = 60;
   double turn_position_sigma_m = 0.01;
   double turn_pivot_offset_m = 0.01;
+  double turn_min_rate = 0.105;  // rad/s, 6 deg/s
+  double turn_rate_settle_s = 1.0;
+  double turn_rate_window_s = 2.0;
   int max_candidates = 40;
   int reach_ik_attempts = 20;
   double stance_step_m = 0.02;
@@ -173,6 +176,9 @@ struct MissionParams {
     ARA_PARAM(v, turn_timeout_s, "s", "per half turn, and no less for a smaller one (the skid turns 360 deg in 53-60 s on the generated floors: a full turn gets twice this)");
     ARA_PARAM(v, turn_position_sigma_m, "m", "of foot A's position set from a turn's geometry");
     ARA_PARAM(v, turn_pivot_offset_m, "m", "the skid turns about a point this far from the feet's midpoint, on the inside of the turn (measured on the simulated robot: 8-11 mm, both ways round, docs/mission.md); a real robot's is measured the same way");
+    ARA_PARAM(v, turn_min_rate, "rad/s", "a turn in place that turns slower than this (the gyro's rate, turn_rate_settle_s after the commanded rate is up, over turn_rate_window_s) goes the other way round instead, once: the skid's slowest steady rate (about 5 deg/s against 7 and 10.6) is the one whose pivot walks 8-9 cm off the feet's midpoint (docs/mission.md); 0: off");
+    ARA_PARAM(v, turn_rate_settle_s, "s", "the commanded rate is up this long before the turn's rate is measured");
+    ARA_PARAM(v, turn_rate_window_s, "s", "the turn's rate is measured over this long");
     ARA_PARAM(v, max_candidates, "", "landings handed to the landing choice: those within the arm's reach first, each group best first");
     ARA_PARAM(v, reach_ik_attempts, "", "IK restarts of the reach check (landing and stand-off within the joint limits) that orders the landings and chooses the stance");
     ARA_PARAM(v, stance_step_m, "m", "where foot A stops before a jump: searched in these steps along the lane that is left");
