@@ -1,5 +1,6 @@
 // The mission executive: the drawing's graph and queries against worlds whose answer is known, and
 // whole missions on the MuJoCo robot (ara::bench::run_mission) with and without injected faults.
+#include <functional>
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -42,8 +43,11 @@ const core::RobotFacts& facts() {
 }
 
 // The report of a mission on generated seed `seed`, which must complete without a fall.
-nlohmann::json completed_generated(std::uint64_t seed, bench::MissionRunOptions o = {}) {
+// `adjust` changes the options before the run (e.g. a parameter of the mission).
+nlohmann::json completed_generated(std::uint64_t seed, const std::function<void(bench::MissionRunOptions&)>& adjust = {}) {
+  bench::MissionRunOptions o;
   o.seed = seed;
+  if (adjust) adjust(o);
   nlohmann::json j = bench::run_mission(bench::generated_world(seed), robot(), facts(), nullptr, o).report;
   EXPECT_FALSE(j["fell"].get<bool>()) << seed << ": " << j["reason"];
   EXPECT_EQ(j["status"], "completed") << seed << ": " << j["reason"];
@@ -468,9 +472,7 @@ TEST(Mission, StanceAndLandingsWithinTheArmsReach) {
 // 1-200 ended so). A full turn now has twice a half turn's time. That turn was the skid's slow
 // mode, which since 2026-12-25 goes the other way round (turn_min_rate): the test keeps it.
 TEST(Mission, TheSurveyTurnsAllTheWayRound) {
-  bench::MissionRunOptions o;
-  o.mission.turn_min_rate = 0;
-  const nlohmann::json j = completed_generated(176, o);
+  const nlohmann::json j = completed_generated(176, [](bench::MissionRunOptions& o) { o.mission.turn_min_rate = 0; });
   double turned = 0.0, started = -1, took = 0;
   int timed_out = 0;
   for (const auto& e : j["events"]) {
