@@ -112,8 +112,11 @@ expect_jq ik-ok '.status == "ok"' "$tmp/ik.json"
 target_json="[${pose// /,}]"
 expect_jq ik-ok-fk "$abs"' .pose as $p | '"$target_json"' as $t | ([range(3)] | map($p[.] - $t[.]) | map(. * .) | add | sqrt) < 1e-5
   and ([range(3; 7)] | map($p[.] * $t[.]) | add | abs) > 1 - 1e-9' "$tmp/ik_fk.json"
-expect ik-all 0 '"solutions":\[{' -- "$ara" --json ik --target $pose --all --urdf "$src/models/ara.urdf"
-expect ik-unreachable 0 '"status":"unreachable"' -- "$ara" --json ik --target 2 0 0 0 0 0 1 --urdf "$src/models/ara.urdf"
+# The searches are bounded by their attempts; the wall-clock safety net (1 s by default) is not what
+# these test, and an unreachable target runs all 500 attempts: under the sanitizers, beside other
+# tests, that took more than 1 s (a CI rehearsal, 2026-12-25), so the net is set far out here.
+expect ik-all 0 '"solutions":\[{' -- "$ara" --json ik --target $pose --all --timeout-ms 120000 --urdf "$src/models/ara.urdf"
+expect ik-unreachable 0 '"status":"unreachable"' -- "$ara" --json ik --target 2 0 0 0 0 0 1 --timeout-ms 120000 --urdf "$src/models/ara.urdf"
 expect ik-non-unit 2 "not 1" -- "$ara" ik --target 0.3 0 0.2 0 0 0 2 --urdf "$src/models/ara.urdf"
 expect ik-nan 2 "not finite" -- "$ara" ik --target 0.3 nan 0.2 0 0 0 1 --urdf "$src/models/ara.urdf"
 expect ik-standing 2 "must be a or b" -- "$ara" ik --target $pose --standing c --urdf "$src/models/ara.urdf"
