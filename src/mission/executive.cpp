@@ -1228,6 +1228,13 @@ struct Executive::Impl {
   // over turn_rate_window_s: a turn slower than turn_min_rate stops and goes the other way round
   // to the same heading (a full turn: a full turn the other way, back to where it began), once,
   // where that sweep fits on the face.
+  // The turn that ends where a turn by dphi would, the other way round from `done` of it; a full
+  // turn (the survey's) stays a full turn, back over what was turned.
+  static double other_way_round(double dphi, double done) {
+    const double full = std::copysign(2 * std::numbers::pi, dphi);
+    const double back = (dphi - done) - full;
+    return std::abs(dphi) >= 2 * std::numbers::pi - 1e-9 ? back - full : back;
+  }
   bool turn(int member, double dphi, const std::string& why, bool may_reverse = true) {
     if (!turn_fits(member, dphi)) {
       event(fmt::format("{}: no room to turn on '{}' (a foot would leave the face)", why, ex.drawing_.members[member].name));
@@ -1271,8 +1278,7 @@ struct Executive::Impl {
         } else if (windowing && t - up_since >= p.turn_rate_settle_s + p.turn_rate_window_s) {
           measured = true;
           const double rate = std::abs(done - window_from) / p.turn_rate_window_s;
-          const double back = (dphi - done) - std::copysign(2 * std::numbers::pi, dphi);
-          const double other = std::abs(dphi) >= 2 * std::numbers::pi - 1e-9 ? back - std::copysign(2 * std::numbers::pi, dphi) : back;
+          const double other = other_way_round(dphi, done);
           if (rate < p.turn_min_rate) {
             reverse = turn_fits(member, other);
             event(fmt::format("{}: turning {:.1f} deg/s after {:.0f} deg, slower than {:.1f} deg/s (the skid's walking mode): {}", why,
@@ -1302,10 +1308,7 @@ struct Executive::Impl {
       phi = odometry.pose().phi;
       follow_turn(q0, done, moved_for, dphi >= 0 ? 1.0 : -1.0);
     }
-    if (reverse) {
-      const double back = (dphi - done) - std::copysign(2 * std::numbers::pi, dphi);
-      return turn(member, std::abs(dphi) >= 2 * std::numbers::pi - 1e-9 ? back - std::copysign(2 * std::numbers::pi, dphi) : back, why, false);
-    }
+    if (reverse) return turn(member, other_way_round(dphi, done), why, false);
     event(fmt::format("{}: turned {:.1f} deg{}", why, done * 180 / std::numbers::pi, reached ? "" : " (timed out)"));
     look();
     return true;

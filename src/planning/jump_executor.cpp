@@ -45,15 +45,15 @@ bool on_surface(const Mesh& m, const Eigen::Vector3d& p, double tol) {
   return false;
 }
 
-// The moving foot straight up from its surface along its own z (the surface normal) by the
-// stand-off, IK seeded step by step; empty when IK fails or a joint jumps before min_lift, or it
-// collides (the foot may touch the surface it leaves: allow.landing_surface). A lift that a joint
-// limit stops on the way is taken once it is min_lift up (min_lift = stand-off: all of it or none).
 // How far a lift path of straight_along_z's steps goes along its normal (m).
 double lifted_by(const std::vector<JointVector>& path, const JumpPlanParams& p) {
   return p.standoff * static_cast<double>(path.size() - 1) / p.approach_steps;
 }
 
+// The moving foot straight up from its surface along its own z (the surface normal) by the
+// stand-off, IK seeded step by step; empty when IK fails or a joint jumps before min_lift, or it
+// collides (the foot may touch the surface it leaves: allow.landing_surface). A lift that a joint
+// limit stops on the way is taken once it is min_lift up (min_lift = stand-off: all of it or none).
 std::vector<JointVector> lift_off(const kinematics::SerialChain& chain, const CollisionChecker& checker, const JointVector& q,
                                   const ContactAllowance& allow, const JumpPlanParams& p, double min_lift) {
   const std::vector<JointVector> path =
